@@ -1,0 +1,908 @@
+"""A battle: rounds of classic Robocode turns, in the engine's own order (spec section 2).
+
+Each turn is one explicit pipeline: load commands and fire, move bullets, move robots, scan, handle deaths,
+check the round's end, publish each robot's status and wake the robots. All randomness (placement, the
+per-turn processing orders) comes from one ``numpy.random.Generator`` made from the battle's seed.
+"""
+
+from __future__ import annotations
+
+import math
+import time as _time
+import traceback
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from arena import rules
+from arena.controller import Commands, Controller, RobotKind, RobotStatics
+from arena.events import (
+    BattleEndedEvent,
+    Bullet,
+    BulletHitBulletEvent,
+    BulletHitEvent,
+    BulletMissedEvent,
+    DeathEvent,
+    Event,
+    HitByBulletEvent,
+    HitRobotEvent,
+    HitWallEvent,
+    RobotDeathEvent,
+    RobotStatus,
+    RoundEndedEvent,
+    ScannedRobotEvent,
+    SkippedTurnEvent,
+    WinEvent,
+)
+from arena.geometry import ArenaSpace, boxes_overlap, sector_intersects_box, segment_box_bounds_overlap, \
+    segments_intersect
+from arena.scoring import RobotResult, RobotStatistics, rank_results, results_table
+from arena.snapshot import BulletSnapshot, RobotSnapshot, TurnSnapshot
+from arena.watchdog import BotTimeout, Watchdog
+
+InitialPosition = tuple[float | None, float | None, float | None]
+"""A robot's fixed start: x, y and heading in degrees; ``None`` for a random value (Robocode's ``?``)."""
+
+EXPLOSION_FRAMES = 17
+"""Turns a bullet stays in its hit state (for drawing) before it is removed."""
+
+_HALF = rules.ROBOT_HALF_SIZE
+_TWO_PI = 2 * math.pi
+_HALF_PI = math.pi / 2
+
+
+@dataclass(frozen=True, slots=True)
+class BattleSettings:
+    """The rules of one battle (Robocode's ``.battle`` file)."""
+
+    width: int = 800
+    """Battlefield width in pixels (400 to 5000)."""
+    height: int = 600
+    """Battlefield height in pixels (400 to 5000)."""
+    num_rounds: int = 10
+    """Rounds in the battle."""
+    gun_cooling_rate: float = rules.DEFAULT_GUN_COOLING_RATE
+    """Gun heat lost per turn."""
+    inactivity_time: int = rules.DEFAULT_INACTIVITY_TIME
+    """Turns without 10 energy lost before every robot is zapped 0.1 per turn."""
+    hide_enemy_names: bool = False
+    """Robots see anonymous names for their enemies."""
+    turn_time_limit: float | None = 0.02
+    """Seconds a robot may think per turn before it skips turns (10x on a round's first turn); None: no limit."""
+    hang_timeout: float = 1.0
+    """Seconds of bot code in one turn after which the bot is stopped and disabled."""
+    max_turns_per_round: int | None = None
+    """A safety cap on a round's length; Robocode has none (the inactivity rule ends every round)."""
+
+    def __post_init__(self) -> None:
+        for side, value in (("width", self.width), ("height", self.height)):
+            if not rules.MIN_BATTLEFIELD_SIZE <= value <= rules.MAX_BATTLEFIELD_SIZE:
+                raise ValueError(f"battlefield {side} must be between {rules.MIN_BATTLEFIELD_SIZE} and "
+                                 f"{rules.MAX_BATTLEFIELD_SIZE} pixels, not {value}")
+        if self.num_rounds < 1:
+            raise ValueError(f"a battle needs at least one round, not {self.num_rounds}")
+        if not self.gun_cooling_rate > 0 or math.isinf(self.gun_cooling_rate):
+            raise ValueError(f"the gun cooling rate must be a positive number, not {self.gun_cooling_rate}")
+        if self.inactivity_time < 0:
+            raise ValueError(f"the inactivity time cannot be negative, not {self.inactivity_time}")
+        if self.turn_time_limit is not None and not self.turn_time_limit > 0:
+            raise ValueError(f"the turn time limit must be positive, not {self.turn_time_limit}")
+
+
+@dataclass(frozen=True, slots=True)
+class BotFault:
+    """Something a bot did wrong: it raised, hung, or skipped too many turns."""
+
+    round: int
+    time: int
+    name: str
+    reason: str
+    """'exception', 'hang' or 'skipped-turns'."""
+    detail: str
+
+
+@dataclass(frozen=True, slots=True)
+class RoundResult:
+    """How one round ended."""
+
+    round: int
+    turns: int
+    winner: str | None
+    """The last survivor, or None if the last robots died together."""
+    scores: dict[str, float]
+    """Each robot's score in this round."""
+
+
+@dataclass(slots=True)
+class BattleResults:
+    """Everything a finished battle reports."""
+
+    settings: BattleSettings
+    seed: int | None
+    robots: list[RobotResult]
+    rounds: list[RoundResult] = field(default_factory=list)
+    faults: list[BotFault] = field(default_factory=list)
+
+    @property
+    def total_turns(self) -> int:
+        """Turns played over all rounds."""
+        return sum(r.turns for r in self.rounds)
+
+    def table(self) -> str:
+        """Robocode's results-file text."""
+        return results_table(self.robots, self.settings.num_rounds)
+
+    def to_dict(self) -> dict:
+        """Machine-readable results: per robot the score components and placings, per round the winner."""
+        return {
+            "num_rounds": self.settings.num_rounds,
+            "seed": self.seed,
+            "total_turns": self.total_turns,
+            "robots": [r.to_dict() for r in self.robots],
+            "rounds": [{"round": r.round, "winner": r.winner, "turns": r.turns, "scores": r.scores}
+                       for r in self.rounds],
+            "faults": [{"round": f.round, "time": f.time, "name": f.name, "reason": f.reason,
+                        "detail": f.detail} for f in self.faults],
+        }
+
+
+class _BulletPeer:
+    """The engine's side of one bullet."""
+
+    __slots__ = ("owner", "bullet", "x", "y", "last_x", "last_y", "heading", "power", "speed", "state",
+                 "frame", "victim", "line")
+
+    def __init__(self, owner: _RobotPeer, bullet: Bullet, x: float, y: float, heading: float,
+                 power: float) -> None:
+        self.owner = owner
+        self.bullet = bullet
+        self.x = self.last_x = x
+        self.y = self.last_y = y
+        self.heading = heading
+        self.power = power
+        self.speed = rules.bullet_speed(power)
+        self.state = "fired"
+        self.frame = 0
+        self.victim: _RobotPeer | None = None
+        self.line = (x, y, x, y)
+
+    @property
+    def active(self) -> bool:
+        return self.state == "fired" or self.state == "moving"
+
+    def sync(self) -> None:
+        """Update the bot-side bullet object, as Robocode's bullet status updates do."""
+        bullet = self.bullet
+        bullet.x = self.x
+        bullet.y = self.y
+        bullet.is_active = self.active
+        if self.victim is not None:
+            bullet.victim = self.victim.name
+
+
+class _RobotPeer:
+    """The engine's side of one robot: its physical state and its per-turn move (Robocode's ``RobotPeer``)."""
+
+    def __init__(self, index: int, name: str, controller: Controller, robot_count: int) -> None:
+        self.index = index
+        self.name = name
+        self.controller = controller
+        self.kind = controller.kind
+        self.stats = RobotStatistics(name, robot_count)
+        self.x = self.y = 0.0
+        self.box_x = self.box_y = 0.0
+        self.heading = self.gun_heading = self.radar_heading = 0.0
+        self.last_heading = self.last_gun_heading = self.last_radar_heading = 0.0
+        self.velocity = 0.0
+        self.energy = rules.START_ENERGY
+        self.gun_heat = rules.INITIAL_GUN_HEAT
+        self.commands = Commands()
+        self.alive = True
+        self.is_winner = False
+        self.in_collision = False
+        self.is_overdriving = False
+        self.scan = False
+        self.turned_radar_with_gun = False
+        self.scan_arc = (0.0, 0.0)
+        self.energy_drained = False
+        self.finished = False
+        self.skipped_turns = 0
+        self.busy_turns = 0
+        self.events: list[Event] = []
+        self.state = "active"
+
+
+class Battle:
+    """A battle between robots driven by controllers; run it with :meth:`run` or turn by turn.
+
+    >>> battle = Battle(BattleSettings(num_rounds=1), controllers, seed=1)   # doctest: +SKIP
+    >>> results = battle.run()                                                 # doctest: +SKIP
+    """
+
+    def __init__(self, settings: BattleSettings, controllers: Sequence[Controller], seed: int | None = None,
+                 positions: Sequence[InitialPosition | None] | None = None,
+                 data_dir: Path | None = None) -> None:
+        if not controllers:
+            raise ValueError("a battle needs at least one robot")
+        self.settings = settings
+        self.seed = seed
+        self.rng = np.random.default_rng(seed)
+        self.positions = list(positions) if positions else []
+        self.data_dir = data_dir
+        names = _unique_names([c.name for c in controllers])
+        count = len(controllers)
+        self.robots = [_RobotPeer(i, names[i], c, count) for i, c in enumerate(controllers)]
+        self.space = ArenaSpace(settings.width, settings.height)
+        for _ in self.robots:
+            self.space.add_tank(-100.0, -100.0)
+        self.bullets: list[_BulletPeer] = []
+        self.round_num = -1
+        self.time = 0
+        self.total_turns = 0
+        self.end_timer = 0
+        self.inactive_turn_count = 0
+        self.inactivity_energy = 0.0
+        self.round_over = True
+        self.results: BattleResults | None = None
+        self.round_results: list[RoundResult] = []
+        self.faults: list[BotFault] = []
+        self._dead_this_turn: list[_RobotPeer] = []
+        self._uniforms: list[float] = []
+        self._uniform_pos = 0
+        self._watchdog = Watchdog(settings.hang_timeout)
+        self._observers: list[Callable[[TurnSnapshot], None]] = []
+        self._bullet_ids = 0
+
+    # --- public API ---------------------------------------------------------------------------------------------
+    def add_observer(self, observer: Callable[[TurnSnapshot], None]) -> None:
+        """Call ``observer`` with a snapshot after every turn (and once at the start of each round)."""
+        self._observers.append(observer)
+
+    def run(self) -> BattleResults:
+        """Play every round and return the results."""
+        with self._watchdog:
+            while self.round_num + 1 < self.settings.num_rounds:
+                self.start_round()
+                while not self.round_over:
+                    self.step()
+        return self.finish()
+
+    def start_round(self) -> None:
+        """Place the robots and start their code for a new round."""
+        self.round_num += 1
+        self.time = 0
+        self.end_timer = 0
+        self.inactive_turn_count = 0
+        self.inactivity_energy = 0.0
+        self.bullets = []
+        self.round_over = False
+        self._dead_this_turn = []
+        for robot in self.robots:
+            self._place(robot)
+        for robot in self.robots:
+            robot.stats.reset_round()
+        with self._watchdog:
+            for robot in self._shuffled(self.robots):
+                self._start_robot(robot)
+        self._notify()
+
+    def step(self) -> None:
+        """Play one turn of the current round."""
+        if self.round_over:
+            raise RuntimeError("the round is over; call start_round() first")
+        self.time += 1
+        self.total_turns += 1
+        self._load_commands()
+        self._update_bullets()
+        self._move_robots()
+        self._scan_robots()
+        self._handle_dead_robots()
+        if sum(1 for r in self.robots if r.alive) <= 1:
+            self._shutdown_turn()
+        self.inactive_turn_count += 1
+        cap = self.settings.max_turns_per_round
+        if self.end_timer > rules.TURNS_AFTER_ROUND_END or (cap is not None and self.time >= cap):
+            self.round_over = True
+        if self.round_over:
+            self._finish_round()
+        else:
+            with self._watchdog:
+                self._wake_robots()
+        self._notify()
+
+    def finish(self) -> BattleResults:
+        """The battle's results (after the last round)."""
+        self.results = BattleResults(self.settings, self.seed, rank_results([r.stats for r in self.robots]),
+                                     list(self.round_results), list(self.faults))
+        return self.results
+
+    def snapshot(self) -> TurnSnapshot:
+        """The current state of the battle, for drawing, recording and observation."""
+        robots = tuple(
+            RobotSnapshot(r.name, r.x, r.y, r.heading, r.gun_heading, r.radar_heading, r.velocity, r.energy,
+                          r.gun_heat, r.alive, r.scan_arc[0], r.scan_arc[1], r.commands.colors.body,
+                          r.commands.colors.gun, r.commands.colors.radar, r.commands.colors.bullet,
+                          r.commands.colors.scan)
+            for r in self.robots)
+        bullets = tuple(BulletSnapshot(b.owner.index, b.x, b.y, b.heading, b.power, b.state, b.frame,
+                                       None if b.victim is None else b.victim.index) for b in self.bullets)
+        return TurnSnapshot(self.round_num, self.time, robots, bullets)
+
+    @property
+    def names(self) -> list[str]:
+        """The robots' names in battle order (duplicates numbered as Robocode does)."""
+        return [r.name for r in self.robots]
+
+    # --- randomness ---------------------------------------------------------------------------------------------
+    def _uniform(self) -> float:
+        """The next uniform [0, 1) draw of the battle's generator (drawn in blocks for speed)."""
+        if self._uniform_pos >= len(self._uniforms):
+            self._uniforms = self.rng.random(1024).tolist()
+            self._uniform_pos = 0
+        value = self._uniforms[self._uniform_pos]
+        self._uniform_pos += 1
+        return value
+
+    def _shuffled(self, items: list) -> list:
+        """A random permutation of ``items`` (Fisher-Yates on the battle's generator)."""
+        out = list(items)
+        for i in range(len(out) - 1, 0, -1):
+            j = int(self._uniform() * (i + 1))
+            out[i], out[j] = out[j], out[i]
+        return out
+
+    # --- round start ------------------------------------------------------------------------------------------
+    def _place(self, robot: _RobotPeer) -> None:
+        width, height = self.settings.width, self.settings.height
+        placed = False
+        fixed = self.positions[robot.index] if robot.index < len(self.positions) else None
+        if fixed is not None:
+            x, y, heading = fixed
+            robot.x = x if x is not None else rules.ROBOT_SIZE + self._uniform() * (width - 2 * rules.ROBOT_SIZE)
+            robot.y = y if y is not None else rules.ROBOT_SIZE + self._uniform() * (height - 2 * rules.ROBOT_SIZE)
+            robot.heading = math.radians(heading) if heading is not None else _TWO_PI * self._uniform()
+            placed = self._valid_spot(robot)
+        if not placed:
+            for _ in range(1000):
+                robot.x = rules.ROBOT_SIZE + self._uniform() * (width - 2 * rules.ROBOT_SIZE)
+                robot.y = rules.ROBOT_SIZE + self._uniform() * (height - 2 * rules.ROBOT_SIZE)
+                robot.heading = _TWO_PI * self._uniform()
+                if self._valid_spot(robot):
+                    break
+        robot.gun_heading = robot.radar_heading = robot.heading
+        robot.box_x, robot.box_y = robot.x, robot.y
+        self.space.move_tank(robot.index, robot.x, robot.y)
+        robot.velocity = 0.0
+        robot.energy = rules.START_ENERGY
+        robot.gun_heat = rules.INITIAL_GUN_HEAT
+        robot.alive = True
+        robot.state = "active"
+        robot.is_winner = False
+        robot.in_collision = False
+        robot.is_overdriving = False
+        robot.scan = False
+        robot.turned_radar_with_gun = False
+        robot.scan_arc = (robot.radar_heading, 0.0)
+        robot.energy_drained = False
+        robot.finished = False
+        robot.skipped_turns = 0
+        robot.busy_turns = 0
+        robot.events = []
+        colors = robot.commands.colors
+        robot.commands = Commands(colors=colors)
+
+    def _valid_spot(self, robot: _RobotPeer) -> bool:
+        for other in self.robots:
+            if other is not robot and other.index < robot.index and boxes_overlap(
+                    robot.x, robot.y, other.box_x, other.box_y):
+                return False
+        return True
+
+    def _statics(self, robot: _RobotPeer) -> RobotStatics:
+        s = self.settings
+        data_dir = None if self.data_dir is None else self.data_dir / robot.name.replace("/", "_")
+        return RobotStatics(robot.name, robot.index, float(s.width), float(s.height), s.gun_cooling_rate,
+                            s.num_rounds, s.inactivity_time, len(self.robots), data_dir)
+
+    def _start_robot(self, robot: _RobotPeer) -> None:
+        status = self._status(robot)
+        self._call_controller(robot, lambda: robot.controller.start_round(self._statics(robot), robot.commands,
+                                                                          status), first_turn=True)
+
+    # --- the turn pipeline ------------------------------------------------------------------------------------
+    def _load_commands(self) -> None:
+        """Step 2: take each robot's commands (robot index order) and fire."""
+        for robot in self.robots:
+            if not robot.alive:
+                continue
+            commands = robot.commands
+            commands.validate()
+            if commands.scan:
+                robot.scan = True
+                commands.scan = False
+            power = commands.fire_power
+            if power is not None:
+                self._fire(robot, power, commands.fire_assist_angle, commands.fire_bullet)
+                commands.fire_power = None
+                commands.fire_assist_angle = None
+                commands.fire_bullet = None
+
+    def _fire(self, robot: _RobotPeer, power: float, assist_angle: float | None, bullet: object) -> None:
+        if robot.gun_heat > 0 or robot.energy == 0:
+            return
+        power = min(robot.energy, min(max(power, rules.MIN_BULLET_POWER), rules.MAX_BULLET_POWER))
+        self._update_energy(robot, -power)
+        robot.gun_heat += rules.gun_heat(power)
+        if assist_angle is not None and robot.turned_radar_with_gun and robot.kind is RobotKind.ROBOT:
+            heading = assist_angle
+        else:
+            heading = robot.gun_heading
+        if not isinstance(bullet, Bullet):
+            self._bullet_ids += 1
+            bullet = Bullet(heading, robot.x, robot.y, power, robot.name, bullet_id=self._bullet_ids)
+        bullet.heading_radians = heading
+        bullet.power = power
+        self.bullets.append(_BulletPeer(robot, bullet, robot.x, robot.y, heading, power))
+
+    def _update_bullets(self) -> None:
+        """Step 3: move every bullet one step and test it against walls, robots and bullets."""
+        if not self.bullets:
+            return
+        width, height = self.settings.width, self.settings.height
+        radius = rules.BULLET_RADIUS
+        for bullet in self._shuffled(self.bullets):
+            bullet.frame += 1
+            if bullet.active:
+                bullet.last_x, bullet.last_y = bullet.x, bullet.y
+                bullet.x += bullet.speed * math.sin(bullet.heading)
+                bullet.y += bullet.speed * math.cos(bullet.heading)
+                bullet.line = (bullet.last_x, bullet.last_y, bullet.x, bullet.y)
+                if (bullet.x - radius <= 0 or bullet.y - radius <= 0 or bullet.x + radius >= width
+                        or bullet.y + radius >= height):
+                    bullet.state = "hit_wall"
+                    bullet.frame = 0
+                    self._add_event(bullet.owner, BulletMissedEvent(time=self.time, bullet=bullet.bullet))
+                if bullet.active:
+                    self._check_bullet_hits_robot(bullet)
+                if bullet.active:
+                    self._check_bullet_hits_bullet(bullet)
+            if bullet.state == "fired":
+                if bullet.frame > 0:
+                    bullet.state = "moving"
+            elif bullet.state != "moving" and bullet.frame >= EXPLOSION_FRAMES:
+                bullet.state = "inactive"
+            bullet.sync()
+        self.bullets = [b for b in self.bullets if b.state != "inactive"]
+
+    def _check_bullet_hits_robot(self, bullet: _BulletPeer) -> None:
+        x0, y0, x1, y1 = bullet.line
+        hit = [r for r in self.robots
+               if r.alive and r is not bullet.owner and segment_box_bounds_overlap(x0, y0, x1, y1, r.box_x, r.box_y)
+               and self.space.segment_hits_tank(r.index, x0, y0, x1, y1)]
+        if not hit:
+            return
+        victim = hit[0] if len(hit) == 1 else self._shuffled(hit)[0]
+        owner = bullet.owner
+        bullet.state = "hit_victim"
+        bullet.frame = 0
+        bullet.victim = victim
+        damage = rules.bullet_damage(bullet.power)
+        score = min(damage, victim.energy)
+        self._update_energy(victim, -damage)
+        owner.stats.score_bullet_damage(victim.name, score)
+        if victim.energy <= 0 and victim.alive:
+            self._kill(victim)
+            owner.stats.score_bullet_kill(victim.name)
+        self._update_energy(owner, rules.bullet_hit_bonus(bullet.power))
+        bullet.sync()
+        self._add_event(victim, HitByBulletEvent(
+            time=self.time, bearing_radians=rules.normal_relative_angle(bullet.heading + math.pi - victim.heading),
+            bullet=bullet.bullet))
+        self._add_event(owner, BulletHitEvent(time=self.time, name=self._name_for(owner, victim),
+                                              energy=victim.energy, bullet=bullet.bullet))
+        if abs(bullet.last_x - victim.box_x) <= _HALF and abs(bullet.last_y - victim.box_y) <= _HALF:
+            bullet.x, bullet.y = bullet.last_x, bullet.last_y
+
+    def _check_bullet_hits_bullet(self, bullet: _BulletPeer) -> None:
+        for other in self._shuffled(self.bullets) if len(self.bullets) > 2 else self.bullets:
+            if (other is not bullet and other.active and other.owner is not bullet.owner
+                    and segments_intersect(*bullet.line, *other.line)):
+                for b in (bullet, other):
+                    b.state = "hit_bullet"
+                    b.frame = 0
+                    b.x, b.y = b.last_x, b.last_y
+                    b.sync()
+                self._add_event(bullet.owner, BulletHitBulletEvent(time=self.time, bullet=bullet.bullet,
+                                                                   hit_bullet=other.bullet))
+                self._add_event(other.owner, BulletHitBulletEvent(time=self.time, bullet=other.bullet,
+                                                                  hit_bullet=bullet.bullet))
+                return
+
+    def _move_robots(self) -> None:
+        """Step 4a: move every robot (random order), with wall and robot collisions and the inactivity zap."""
+        zap = rules.INACTIVITY_ZAP if self.inactive_turn_count > self.settings.inactivity_time else 0.0
+        for robot in self._shuffled(self.robots):
+            self._perform_move(robot, zap)
+
+    def _perform_move(self, robot: _RobotPeer, zap: float) -> None:
+        if not robot.alive:
+            return
+        commands = robot.commands
+        robot.state = "active"
+        robot.gun_heat = max(0.0, robot.gun_heat - self.settings.gun_cooling_rate)
+        robot.last_heading, robot.last_gun_heading, robot.last_radar_heading = (
+            robot.heading, robot.gun_heading, robot.radar_heading)
+        last_x, last_y = robot.x, robot.y
+        if not robot.in_collision:
+            self._update_heading(robot, commands)
+        self._update_gun_heading(robot, commands)
+        self._update_radar_heading(robot, commands)
+        self._update_movement(robot, commands)
+        self._check_wall_collision(robot, commands)
+        self._check_robot_collision(robot, commands)
+        if not robot.scan:
+            robot.scan = (robot.last_heading != robot.heading or robot.last_gun_heading != robot.gun_heading
+                          or robot.last_radar_heading != robot.radar_heading or last_x != robot.x
+                          or last_y != robot.y)
+        if robot.alive and zap:
+            self._zap(robot, zap)
+
+    def _update_heading(self, robot: _RobotPeer, commands: Commands) -> None:
+        remaining = commands.body_turn_remaining
+        if remaining == 0:
+            return
+        rate = min(commands.max_turn_rate, rules.turn_rate(robot.velocity))
+        step = remaining if -rate < remaining < rate else (rate if remaining > 0 else -rate)
+        robot.heading += step
+        robot.gun_heading += step
+        robot.radar_heading += step
+        if commands.adjust_gun_for_body_turn:
+            commands.gun_turn_remaining -= step
+        if commands.adjust_radar_for_body_turn:
+            commands.radar_turn_remaining -= step
+        commands.body_turn_remaining = 0.0 if step == remaining else remaining - step
+        if commands.body_turn_remaining == 0:
+            robot.heading = rules.normal_near_absolute_angle(robot.heading)
+        else:
+            robot.heading = rules.normal_absolute_angle(robot.heading)
+
+    def _update_gun_heading(self, robot: _RobotPeer, commands: Commands) -> None:
+        remaining = commands.gun_turn_remaining
+        if remaining != 0:
+            rate = rules.GUN_TURN_RATE
+            step = remaining if -rate < remaining < rate else (rate if remaining > 0 else -rate)
+            robot.gun_heading += step
+            robot.radar_heading += step
+            if commands.adjust_radar_for_gun_turn:
+                commands.radar_turn_remaining -= step
+            commands.gun_turn_remaining = 0.0 if step == remaining else remaining - step
+        robot.gun_heading = rules.normal_absolute_angle(robot.gun_heading)
+
+    def _update_radar_heading(self, robot: _RobotPeer, commands: Commands) -> None:
+        remaining = commands.radar_turn_remaining
+        if remaining != 0:
+            rate = rules.RADAR_TURN_RATE
+            step = remaining if -rate < remaining < rate else (rate if remaining > 0 else -rate)
+            robot.radar_heading += step
+            commands.radar_turn_remaining = 0.0 if step == remaining else remaining - step
+        robot.radar_heading = rules.normal_absolute_angle(robot.radar_heading)
+
+    def _update_movement(self, robot: _RobotPeer, commands: Commands) -> None:
+        distance = commands.distance_remaining
+        velocity = rules.new_velocity(robot.velocity, distance, commands.max_velocity)
+        robot.velocity = velocity
+        if abs(velocity) < rules.NEAR_DELTA and robot.is_overdriving:
+            distance = 0.0
+            robot.is_overdriving = False
+        if distance * velocity >= 0 or math.isnan(distance * velocity):
+            robot.is_overdriving = rules.stopping_distance(velocity) > abs(distance)
+        commands.distance_remaining = distance - velocity
+        if velocity != 0:
+            robot.x += velocity * math.sin(robot.heading)
+            robot.y += velocity * math.cos(robot.heading)
+            self._update_box(robot)
+
+    def _update_box(self, robot: _RobotPeer) -> None:
+        robot.box_x, robot.box_y = robot.x, robot.y
+        self.space.move_tank(robot.index, robot.x, robot.y)
+
+    def _check_wall_collision(self, robot: _RobotPeer, commands: Commands) -> None:
+        """Robocode 1.9.3.9's wall test: the first violated wall (an else-if chain), then a clamp of both axes."""
+        width, height = self.settings.width, self.settings.height
+        x, y, heading = robot.x, robot.y, robot.heading
+        fix_x = fix_y = 0.0
+        if x < _HALF:
+            fix_x, angle = _HALF - x, 3 * _HALF_PI - heading
+        elif x > width - _HALF:
+            fix_x, angle = width - _HALF - x, _HALF_PI - heading
+        elif y < _HALF:
+            fix_y, angle = _HALF - y, math.pi - heading
+        elif y > height - _HALF:
+            fix_y, angle = height - _HALF - y, -heading
+        else:
+            return
+        self._add_event(robot, HitWallEvent(time=self.time, bearing_radians=rules.normal_relative_angle(angle)))
+        if heading % _HALF_PI != 0:
+            tan_heading = math.tan(heading)
+            if fix_x == 0:
+                fix_x = fix_y * tan_heading
+            elif fix_y == 0:
+                fix_y = fix_x / tan_heading
+        robot.x = min(max(x + fix_x, _HALF), width - _HALF)
+        robot.y = min(max(y + fix_y, _HALF), height - _HALF)
+        if robot.kind.takes_wall_damage:
+            self._set_energy(robot, robot.energy - rules.wall_hit_damage(robot.velocity), reset_inactivity=False)
+        self._update_box(robot)
+        commands.distance_remaining = 0.0
+        robot.velocity = 0.0
+        robot.state = "hit_wall"
+
+    def _check_robot_collision(self, robot: _RobotPeer, commands: Commands) -> None:
+        robot.in_collision = False
+        for other in self.robots:
+            if other is robot or not other.alive or not boxes_overlap(robot.box_x, robot.box_y, other.box_x,
+                                                                      other.box_y):
+                continue
+            angle = math.atan2(other.x - robot.x, other.y - robot.y)
+            bearing = rules.normal_relative_angle(angle - robot.heading)
+            velocity = robot.velocity
+            if not ((velocity > 0 and -_HALF_PI < bearing < _HALF_PI)
+                    or (velocity < 0 and (bearing < -_HALF_PI or bearing > _HALF_PI))):
+                continue
+            robot.in_collision = True
+            robot.x -= velocity * math.sin(robot.heading)
+            robot.y -= velocity * math.cos(robot.heading)
+            robot.velocity = 0.0
+            commands.distance_remaining = 0.0
+            robot.stats.score_ram_damage(other.name)
+            self._update_energy(robot, -rules.ROBOT_HIT_DAMAGE)
+            self._update_energy(other, -rules.ROBOT_HIT_DAMAGE)
+            if other.energy == 0 and other.alive:
+                self._kill(other)
+                robot.stats.score_ram_kill(other.name)
+            self._add_event(robot, HitRobotEvent(time=self.time, name=self._name_for(robot, other),
+                                                 bearing_radians=bearing, energy=other.energy, is_my_fault=True))
+            self._add_event(other, HitRobotEvent(
+                time=self.time, name=self._name_for(other, robot),
+                bearing_radians=rules.normal_relative_angle(math.pi + angle - other.heading), energy=robot.energy,
+                is_my_fault=False))
+        if robot.in_collision:
+            robot.state = "hit_robot"
+
+    def _zap(self, robot: _RobotPeer, amount: float) -> None:
+        if robot.energy == 0:
+            self._kill(robot)
+            return
+        robot.energy -= amount
+        if robot.energy < 0.1:
+            robot.energy = 0.0
+            robot.commands.distance_remaining = 0.0
+            robot.commands.body_turn_remaining = 0.0
+
+    def _scan_robots(self) -> None:
+        """Step 4c: every robot whose radar or body moved (or that called scan) sweeps its radar."""
+        for robot in self._shuffled(self.robots):
+            if not robot.alive:
+                continue
+            robot.turned_radar_with_gun = False
+            if robot.scan:
+                self._scan(robot)
+                robot.turned_radar_with_gun = (robot.last_gun_heading == robot.last_radar_heading
+                                               and robot.gun_heading == robot.radar_heading)
+                robot.scan = False
+            else:
+                robot.scan_arc = (robot.radar_heading, 0.0)
+
+    def _scan(self, robot: _RobotPeer) -> None:
+        start = robot.last_radar_heading
+        sweep = robot.radar_heading - start
+        if sweep < -math.pi:
+            sweep += _TWO_PI
+        elif sweep > math.pi:
+            sweep -= _TWO_PI
+        robot.scan_arc = (start, sweep)
+        for other in self.robots:
+            if other is robot or not other.alive:
+                continue
+            if sector_intersects_box(robot.x, robot.y, rules.RADAR_SCAN_RADIUS, start, sweep, other.box_x,
+                                     other.box_y):
+                dx, dy = other.x - robot.x, other.y - robot.y
+                self._add_event(robot, ScannedRobotEvent(
+                    time=self.time, name=self._name_for(robot, other), energy=other.energy,
+                    bearing_radians=rules.normal_relative_angle(math.atan2(dx, dy) - robot.heading),
+                    distance=math.hypot(dx, dy), heading_radians=other.heading, velocity=other.velocity))
+
+    def _handle_dead_robots(self) -> None:
+        """Step 5: placings, RobotDeathEvents and survival points for the robots that died this turn."""
+        if not self._dead_this_turn:
+            return
+        for dead in self._shuffled(self._dead_this_turn):
+            remaining = sum(1 for r in self.robots if r.alive and r is not dead)
+            dead.stats.score_death(remaining, dead.is_winner)
+            for robot in self._shuffled(self.robots):
+                if robot.alive:
+                    self._add_event(robot, RobotDeathEvent(time=self.time, name=self._name_for(robot, dead)))
+                    robot.stats.score_survival()
+        self._dead_this_turn = []
+
+    def _shutdown_turn(self) -> None:
+        """Step 6: the round's end condition holds; the first time, reward the survivor."""
+        if self.end_timer == 0:
+            ended = RoundEndedEvent(time=self.time, round=self.round_num, turns=self.time,
+                                    total_turns=self.total_turns)
+            for robot in self._shuffled(self.robots):
+                self._add_event(robot, ended)
+                if robot.alive and not robot.is_winner:
+                    robot.stats.score_last_survivor()
+                    if robot.stats.is_active:
+                        robot.stats.firsts += 1
+                    robot.is_winner = True
+                    self._add_event(robot, WinEvent(time=self.time))
+        if self.end_timer > rules.TURNS_BEFORE_HALT:
+            for robot in self.robots:
+                if not robot.finished:
+                    self._stop_robot(robot)
+        self.end_timer += 1
+
+    def _wake_robots(self) -> None:
+        """Steps 8-9: publish each robot's status and let it think (random order)."""
+        for robot in self._shuffled(self.robots):
+            if robot.finished:
+                continue
+            if not robot.alive:
+                self._stop_robot(robot)
+                continue
+            if robot.busy_turns > 0:
+                robot.busy_turns -= 1
+                robot.skipped_turns += 1
+                self._add_event(robot, SkippedTurnEvent(time=self.time, skipped_turn=self.time))
+                if robot.skipped_turns > rules.MAX_SKIPPED_TURNS:
+                    self._punish(robot, "skipped-turns",
+                                 f"skipped more than {rules.MAX_SKIPPED_TURNS} turns in a row")
+                continue
+            status = self._status(robot)
+            events = robot.events
+            robot.events = []
+            self._call_controller(robot, lambda r=robot, s=status, e=events: r.controller.think(s, e))
+
+    def _call_controller(self, robot: _RobotPeer, call: Callable[[], None], first_turn: bool = False) -> None:
+        """Run a robot's code with the watchdog armed; turn its faults into disabling, not crashes."""
+        controller = robot.controller
+        watchdog = self._watchdog
+        started = _time.perf_counter()
+        watchdog.started_at = started
+        try:
+            call()
+        except BotTimeout as exc:
+            self._punish(robot, "hang", f"{robot.name} {exc}")
+            return
+        except Exception:
+            controller.failure = traceback.format_exc()
+        finally:
+            watchdog.started_at = None
+        elapsed = _time.perf_counter() - started
+        if controller.failure is not None:
+            self._disable(robot, controller.failure)
+            return
+        limit = self.settings.turn_time_limit
+        if limit is not None:
+            allowance = limit * (10 if first_turn or self.time <= 1 else 1)
+            if elapsed > allowance:
+                robot.busy_turns = int(elapsed / limit)
+            else:
+                robot.skipped_turns = 0
+
+    def _disable(self, robot: _RobotPeer, detail: str) -> None:
+        """An exception in bot code: energy drained to 0, the bot's code stops, the battle goes on."""
+        self.faults.append(BotFault(self.round_num, self.time, robot.name, "exception", detail))
+        if robot.alive:
+            self._set_energy(robot, 0.0, reset_inactivity=True)
+            robot.energy_drained = True
+        self._stop_robot(robot)
+        robot.controller.failure = None
+
+    def _punish(self, robot: _RobotPeer, reason: str, detail: str) -> None:
+        """A hung bot or one that skipped too many turns: halted, dead, and no score this round."""
+        self.faults.append(BotFault(self.round_num, self.time, robot.name, reason, detail))
+        robot.alive = False
+        robot.state = "dead"
+        robot.stats.set_inactive()
+        self._stop_robot(robot)
+        robot.controller.failure = None
+
+    def _stop_robot(self, robot: _RobotPeer) -> None:
+        if robot.finished:
+            return
+        robot.finished = True
+        events = robot.events
+        robot.events = []
+        self._watchdog.started_at = _time.perf_counter()
+        try:
+            robot.controller.round_over(events)
+        except BaseException:  # noqa: BLE001 - a bot's last words must not end the battle
+            robot.controller.failure = traceback.format_exc()
+        finally:
+            self._watchdog.started_at = None
+        if robot.controller.failure is not None:
+            self.faults.append(BotFault(self.round_num, self.time, robot.name, "exception",
+                                        robot.controller.failure))
+            robot.controller.failure = None
+
+    def _finish_round(self) -> None:
+        for robot in self.robots:
+            if self.round_num == self.settings.num_rounds - 1:
+                self._add_event(robot, BattleEndedEvent(time=self.time))
+            self._stop_robot(robot)
+        winners = [r.name for r in self.robots if r.is_winner]
+        scores = {r.name: r.stats.round_score for r in self.robots}
+        for robot in self.robots:
+            robot.stats.finish_round()
+        self.round_results.append(RoundResult(self.round_num, self.time, winners[0] if len(winners) == 1 else None,
+                                              scores))
+
+    # --- energy, death, events ----------------------------------------------------------------------------------
+    def _update_energy(self, robot: _RobotPeer, delta: float) -> None:
+        if (not robot.finished and not robot.energy_drained) or delta < 0:
+            self._set_energy(robot, robot.energy + delta, reset_inactivity=True)
+
+    def _set_energy(self, robot: _RobotPeer, energy: float, reset_inactivity: bool) -> None:
+        if reset_inactivity and robot.energy != energy:
+            self._reset_inactive_turn_count(robot.energy - energy)
+        robot.energy = energy
+        if energy < 0.01:
+            robot.energy = 0.0
+            robot.commands.distance_remaining = 0.0
+            robot.commands.body_turn_remaining = 0.0
+
+    def _reset_inactive_turn_count(self, energy_loss: float) -> None:
+        if energy_loss < 0:
+            return
+        self.inactivity_energy += energy_loss
+        while self.inactivity_energy >= rules.INACTIVITY_ENERGY_STEP:
+            self.inactivity_energy -= rules.INACTIVITY_ENERGY_STEP
+            self.inactive_turn_count = 0
+
+    def _kill(self, robot: _RobotPeer) -> None:
+        self._reset_inactive_turn_count(10.0)
+        if robot.alive:
+            self._add_event(robot, DeathEvent(time=self.time))
+            self._dead_this_turn.append(robot)
+        self._update_energy(robot, -robot.energy)
+        robot.alive = False
+        robot.state = "dead"
+
+    def _add_event(self, robot: _RobotPeer, event: Event) -> None:
+        if robot.finished:
+            return
+        if len(robot.events) > rules.MAX_EVENT_QUEUE and not event.CRITICAL:
+            return
+        robot.events.append(event)
+
+    def _name_for(self, viewer: _RobotPeer, other: _RobotPeer) -> str:
+        if self.settings.hide_enemy_names:
+            return f"#{other.index + 1}"
+        return other.name
+
+    def _status(self, robot: _RobotPeer) -> RobotStatus:
+        c = robot.commands
+        others = sum(1 for r in self.robots if r.alive) - (1 if robot.alive else 0)
+        return RobotStatus(robot.energy, robot.x, robot.y, robot.heading, robot.gun_heading, robot.radar_heading,
+                           robot.velocity, c.body_turn_remaining, c.gun_turn_remaining, c.radar_turn_remaining,
+                           c.distance_remaining, robot.gun_heat, others, 0, self.round_num,
+                           self.settings.num_rounds, self.time)
+
+    def _notify(self) -> None:
+        if self._observers:
+            snapshot = self.snapshot()
+            for observer in self._observers:
+                observer(snapshot)
+
+
+def _unique_names(names: list[str]) -> list[str]:
+    """Robocode 1.9.3.9's duplicate names: every copy of a repeated name gets ' (battle index + 1)'."""
+    counts: dict[str, int] = {}
+    for name in names:
+        counts[name] = counts.get(name, 0) + 1
+    return [f"{name} ({i + 1})" if counts[name] > 1 else name for i, name in enumerate(names)]

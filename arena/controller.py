@@ -1,0 +1,122 @@
+"""What the engine talks to: one controller per robot, and the command set it fills in.
+
+A controller is anything with the methods of :class:`Controller`. The Robocode-style bots in ``bots/`` are
+controllers that run bot code in a greenlet; an RL environment is a controller that copies its agent's action
+into the commands. The engine never imports ``bots``.
+"""
+
+from __future__ import annotations
+
+import enum
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Protocol
+
+from arena import rules
+from arena.events import Event, RobotStatus
+
+Color = tuple[int, int, int]
+
+
+class RobotKind(enum.Enum):
+    """Robocode's robot classes, as far as the rules treat them differently."""
+
+    ROBOT = "Robot"
+    """Blocking calls only; fire assist; no wall damage."""
+    ADVANCED = "AdvancedRobot"
+    """Setters and execute(); wall damage; no fire assist."""
+
+    @property
+    def takes_wall_damage(self) -> bool:
+        """Whether a wall hit costs this kind of robot energy."""
+        return self is RobotKind.ADVANCED
+
+
+@dataclass(slots=True)
+class Colors:
+    """A robot's colours; ``None`` means Robocode's default."""
+
+    body: Color | None = None
+    gun: Color | None = None
+    radar: Color | None = None
+    bullet: Color | None = None
+    scan: Color | None = None
+
+
+@dataclass(slots=True)
+class Commands:
+    """A robot's command set (Robocode's ``ExecCommands``): what it wants done from the next turn on.
+
+    The remaining amounts are shared with the engine, which counts them down as it moves the robot, exactly as
+    Robocode hands the updated command set back to the robot after each turn.
+    """
+
+    distance_remaining: float = 0.0
+    body_turn_remaining: float = 0.0
+    gun_turn_remaining: float = 0.0
+    radar_turn_remaining: float = 0.0
+    max_velocity: float = rules.MAX_VELOCITY
+    max_turn_rate: float = rules.MAX_TURN_RATE
+    adjust_gun_for_body_turn: bool = False
+    adjust_radar_for_body_turn: bool = False
+    adjust_radar_for_gun_turn: bool = False
+    adjust_radar_for_body_turn_set: bool = False
+    fire_power: float | None = None
+    """Power of the one bullet to fire next turn, or ``None``."""
+    fire_assist_angle: float | None = None
+    """Absolute heading a ``Robot``'s fire-assisted bullet takes, or ``None``."""
+    fire_bullet: object = None
+    """The bot-side ``Bullet`` object the engine keeps updated for the next shot."""
+    scan: bool = False
+    colors: Colors = field(default_factory=Colors)
+
+    def validate(self) -> None:
+        """Clamp or ignore out-of-range or NaN values as Robocode's ``validateCommands`` does."""
+        if math.isnan(self.max_turn_rate):
+            self.max_turn_rate = rules.MAX_TURN_RATE
+        self.max_turn_rate = min(abs(self.max_turn_rate), rules.MAX_TURN_RATE)
+        if math.isnan(self.max_velocity):
+            self.max_velocity = rules.MAX_VELOCITY
+        self.max_velocity = min(abs(self.max_velocity), rules.MAX_VELOCITY)
+        for name in ("distance_remaining", "body_turn_remaining", "gun_turn_remaining", "radar_turn_remaining"):
+            if math.isnan(getattr(self, name)):
+                setattr(self, name, 0.0)
+        if self.fire_power is not None and math.isnan(self.fire_power):
+            self.fire_power = None
+
+
+@dataclass(frozen=True, slots=True)
+class RobotStatics:
+    """What a robot knows about itself and the battle that does not change during a round."""
+
+    name: str
+    index: int
+    battle_field_width: float
+    battle_field_height: float
+    gun_cooling_rate: float
+    num_rounds: int
+    inactivity_time: int
+    robot_count: int
+    data_dir: Path | None = None
+
+
+class Controller(Protocol):
+    """The engine's side of a robot: it is asked for commands once per turn."""
+
+    name: str
+    kind: RobotKind
+    failure: str | None
+
+    def start_round(self, statics: RobotStatics, commands: Commands, status: RobotStatus) -> None:
+        """A new round starts; the controller runs the robot's code up to its first turn's commands."""
+
+    def think(self, status: RobotStatus, events: Sequence[Event]) -> None:
+        """Deliver the turn's status and events; run the robot's code until its commands for the next turn.
+
+        Bot code that raises must not escape: the controller sets ``failure`` (a traceback text) instead.
+        """
+
+    def round_over(self, events: Sequence[Event]) -> None:
+        """The round is over (or the robot is halted): deliver final events and stop running robot code."""

@@ -1,0 +1,246 @@
+"""Every constant and formula of classic Robocode 1.9.3.9, in one place.
+
+The functions are pure and work on Python floats and on numpy arrays alike (they use only arithmetic, ``abs``,
+comparisons through ``numpy.where``/``numpy.minimum`` where a branch is needed). Angles are radians unless a name
+says degrees. Headings follow Robocode: 0 is north (+y), angles grow clockwise, a heading ``h`` points along
+``(sin h, cos h)``. Sources: ``docs/robocode-rules.md`` (the project's copy of the specification).
+"""
+
+from __future__ import annotations
+
+import math
+from typing import TypeVar
+
+import numpy as np
+
+Number = TypeVar("Number", float, np.ndarray)
+
+# --- geometry ---------------------------------------------------------------------------------------------------
+ROBOT_SIZE = 36.0
+"""Width and height of a robot's axis-aligned bounding box, in pixels."""
+ROBOT_HALF_SIZE = 18.0
+"""Half the robot box: the closest a robot's centre may come to a wall."""
+BULLET_RADIUS = 3.0
+"""A bullet's radius, used only for the bullet-wall test."""
+RADAR_SCAN_RADIUS = 1200.0
+"""Reach of the radar sweep, in pixels."""
+MIN_BATTLEFIELD_SIZE = 400
+"""Smallest battlefield side Robocode allows."""
+MAX_BATTLEFIELD_SIZE = 5000
+"""Largest battlefield side Robocode allows."""
+
+# --- movement ---------------------------------------------------------------------------------------------------
+MAX_VELOCITY = 8.0
+"""Top speed, pixels per turn."""
+ACCELERATION = 1.0
+"""Speed gained per turn when accelerating."""
+DECELERATION = 2.0
+"""Speed lost per turn when braking."""
+MAX_TURN_RATE = math.radians(10.0)
+"""Body turn rate at standstill, radians per turn."""
+GUN_TURN_RATE = math.radians(20.0)
+"""Gun turn rate relative to the body, radians per turn."""
+RADAR_TURN_RATE = math.radians(45.0)
+"""Radar turn rate relative to the gun, radians per turn."""
+NEAR_DELTA = 1e-5
+"""Tolerance of Robocode's ``Utils.isNear`` and of the heading snap to the compass points."""
+
+# --- guns and bullets -------------------------------------------------------------------------------------------
+MIN_BULLET_POWER = 0.1
+"""Weakest bullet a robot can fire (unless its energy is lower)."""
+MAX_BULLET_POWER = 3.0
+"""Strongest bullet."""
+INITIAL_GUN_HEAT = 3.0
+"""Gun heat at the start of every round."""
+DEFAULT_GUN_COOLING_RATE = 0.1
+"""Gun heat lost per turn unless the battle says otherwise."""
+
+# --- energy and collisions --------------------------------------------------------------------------------------
+START_ENERGY = 100.0
+"""Energy of an ordinary robot at the start of a round."""
+ROBOT_HIT_DAMAGE = 0.6
+"""Energy both robots lose in an at-fault collision."""
+ROBOT_HIT_BONUS = 1.2
+"""Ram score the at-fault robot earns per collision (twice the damage)."""
+INACTIVITY_ZAP = 0.1
+"""Energy every robot loses per turn once the battle has been inactive too long."""
+DEFAULT_INACTIVITY_TIME = 450
+"""Turns without 10 energy lost before the inactivity zap starts."""
+INACTIVITY_ENERGY_STEP = 10.0
+"""Energy that must be lost in the battle to reset the inactivity counter."""
+MAX_SKIPPED_TURNS = 30
+"""Consecutive skipped turns after which a robot is halted."""
+
+# --- scoring ----------------------------------------------------------------------------------------------------
+SURVIVAL_SCORE = 50.0
+"""Points to every surviving robot each time another robot dies."""
+LAST_SURVIVOR_BONUS_PER_ENEMY = 10.0
+"""Points per defeated enemy for the last robot standing."""
+BULLET_KILL_BONUS_SHARE = 0.2
+"""Share of all damage dealt to a victim that a bullet kill adds."""
+RAM_KILL_BONUS_SHARE = 0.3
+"""Share of all damage dealt to a victim that a ram kill adds."""
+
+# --- round timing -----------------------------------------------------------------------------------------------
+TURNS_AFTER_ROUND_END = 150
+"""Turns a round goes on after its end condition is first met (the 'victory lap')."""
+TURNS_BEFORE_HALT = 120
+"""Turns after the end condition at which robots stop running code."""
+MAX_EVENT_AGE = 2
+"""Turns an ordinary event may wait in a robot's queue before it is dropped."""
+MAX_EVENT_QUEUE = 256
+"""Events the engine queues for one robot before it drops ordinary ones."""
+
+
+def turn_rate(velocity: Number) -> Number:
+    """Body turn rate in radians per turn at a given velocity: 10 - 0.75|v| degrees (Robocode's own formula)."""
+    return (0.4 + 0.6 * (1 - abs(velocity) / MAX_VELOCITY)) * MAX_TURN_RATE
+
+
+def turn_rate_degrees(velocity: Number) -> Number:
+    """Body turn rate in degrees per turn at a given velocity."""
+    return 10.0 - 0.75 * abs(velocity)
+
+
+def bullet_damage(power: Number) -> Number:
+    """Damage a bullet of this power does to the robot it hits: 4p, plus 2(p-1) above power 1."""
+    return 4 * power + 2 * np.maximum(power - 1, 0) if isinstance(power, np.ndarray) else (
+        4 * power + (2 * (power - 1) if power > 1 else 0.0)
+    )
+
+
+def bullet_hit_bonus(power: Number) -> Number:
+    """Energy a shooter gets back when its bullet hits: 3p."""
+    return 3 * power
+
+
+def bullet_speed(power: Number) -> Number:
+    """Speed of a bullet of this power: 20 - 3p pixels per turn."""
+    return 20 - 3 * power
+
+
+def gun_heat(power: Number) -> Number:
+    """Gun heat a shot of this power adds: 1 + p/5."""
+    return 1 + power / 5
+
+
+def wall_hit_damage(velocity: Number) -> Number:
+    """Energy an AdvancedRobot loses when it hits a wall at this velocity: max(|v|/2 - 1, 0)."""
+    return np.maximum(abs(velocity) / 2 - 1, 0.0) if isinstance(velocity, np.ndarray) else max(
+        abs(velocity) / 2 - 1, 0.0
+    )
+
+
+def clamp_bullet_power(power: Number, energy: Number) -> Number:
+    """Power actually fired: the request clamped to [0.1, 3], then to the robot's energy."""
+    return np.minimum(energy, np.clip(power, MIN_BULLET_POWER, MAX_BULLET_POWER))
+
+
+def max_velocity_for_distance(distance: float) -> float:
+    """Largest speed from which a robot can still stop exactly on ``distance`` braking at 2 px/turn."""
+    decel_time = max(1.0, math.ceil((math.sqrt((4 * 2 / DECELERATION) * distance + 1) - 1) / 2))
+    if decel_time == math.inf:
+        return MAX_VELOCITY
+    decel_dist = (decel_time / 2.0) * (decel_time - 1) * DECELERATION
+    return ((decel_time - 1) * DECELERATION) + ((distance - decel_dist) / decel_time)
+
+
+def _max_decel(speed: float) -> float:
+    """Speed change available in one turn to a robot moving against its goal (brake at 2, then speed up at 1)."""
+    decel_time = speed / DECELERATION
+    accel_time = 1 - decel_time
+    return min(1.0, decel_time) * DECELERATION + max(0.0, accel_time) * ACCELERATION
+
+
+def new_velocity(velocity: float, distance: float, max_velocity: float = MAX_VELOCITY) -> float:
+    """Velocity after one turn of driving toward a signed remaining distance (Robocode 1.9 movement rules)."""
+    if distance < 0:
+        return -new_velocity(-velocity, -distance, max_velocity)
+    if distance == math.inf:
+        goal = max_velocity
+    else:
+        goal = min(max_velocity_for_distance(distance), max_velocity)
+    if velocity >= 0:
+        return max(velocity - DECELERATION, min(goal, velocity + ACCELERATION))
+    return max(velocity - ACCELERATION, min(goal, velocity + _max_decel(-velocity)))
+
+
+def stopping_distance(velocity: float) -> float:
+    """Distance covered while braking to a stop from this speed: 8 -> 12 px."""
+    distance = 0.0
+    speed = abs(velocity)
+    while speed > 0:
+        speed = new_velocity(speed, 0.0)
+        distance += speed
+    return distance
+
+
+def normal_absolute_angle(angle: Number) -> Number:
+    """Angle in radians normalised to [0, 2pi)."""
+    two_pi = 2 * math.pi
+    if isinstance(angle, np.ndarray):
+        return np.mod(angle, two_pi)
+    angle %= two_pi
+    return angle if angle < two_pi else 0.0
+
+
+def normal_relative_angle(angle: Number) -> Number:
+    """Angle in radians normalised to [-pi, pi)."""
+    two_pi = 2 * math.pi
+    if isinstance(angle, np.ndarray):
+        return np.mod(angle + math.pi, two_pi) - math.pi
+    angle %= two_pi
+    return angle if angle < math.pi else angle - two_pi
+
+
+def normal_absolute_angle_degrees(angle: Number) -> Number:
+    """Angle in degrees normalised to [0, 360)."""
+    if isinstance(angle, np.ndarray):
+        return np.mod(angle, 360.0)
+    angle %= 360.0
+    return angle if angle < 360.0 else 0.0
+
+
+def normal_relative_angle_degrees(angle: Number) -> Number:
+    """Angle in degrees normalised to [-180, 180)."""
+    if isinstance(angle, np.ndarray):
+        return np.mod(angle + 180.0, 360.0) - 180.0
+    angle %= 360.0
+    return angle if angle < 180.0 else angle - 360.0
+
+
+def normal_near_absolute_angle(angle: float) -> float:
+    """Angle normalised to [0, 2pi) and snapped to 0, pi/2, pi or 3pi/2 when within 1e-5 of one of them."""
+    angle = normal_absolute_angle(angle)
+    if is_near(angle, 0.0):
+        return 0.0
+    for target in (math.pi / 2, math.pi, 3 * math.pi / 2, 2 * math.pi):
+        if is_near(angle, target):
+            return target if target < 2 * math.pi else 0.0
+    return angle
+
+
+def is_near(value1: float, value2: float) -> bool:
+    """True if two values differ by less than 1e-5 (Robocode's ``Utils.isNear``)."""
+    return abs(value1 - value2) < NEAR_DELTA
+
+
+def wall_bearing(heading: float, wall: str) -> float:
+    """Bearing of a wall ('north', 'east', 'south', 'west') relative to a body heading, in [-pi, pi)."""
+    absolute = {"north": 0.0, "east": math.pi / 2, "south": math.pi, "west": 3 * math.pi / 2}[wall]
+    return normal_relative_angle(absolute - heading)
+
+
+def bullet_kill_bonus(damage_dealt: Number) -> Number:
+    """Score for killing a robot with a bullet: 20 % of all damage dealt to it this round."""
+    return BULLET_KILL_BONUS_SHARE * damage_dealt
+
+
+def ram_kill_bonus(damage_dealt: Number) -> Number:
+    """Score for killing a robot by ramming: 30 % of all damage dealt to it this round."""
+    return RAM_KILL_BONUS_SHARE * damage_dealt
+
+
+def last_survivor_bonus(robot_count: int, teammates: int = 0) -> float:
+    """Bonus for the last robot standing: 10 per enemy in the battle."""
+    return LAST_SURVIVOR_BONUS_PER_ENEMY * (robot_count - 1 - teammates)

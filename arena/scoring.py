@@ -1,0 +1,167 @@
+"""Robocode's scoring: per-round statistics, battle totals, ranking and the results table."""
+
+from __future__ import annotations
+
+from collections import defaultdict
+from dataclasses import asdict, dataclass, field
+
+from arena import rules
+
+SCORE_COLUMNS = ("survival", "last_survivor_bonus", "bullet_damage", "bullet_kill_bonus", "ram_damage",
+                 "ram_kill_bonus")
+"""The six score components, in the results table's order."""
+
+
+@dataclass(slots=True)
+class RobotStatistics:
+    """One robot's score in the current round and over the battle (Robocode's ``RobotStatistics``)."""
+
+    name: str
+    robot_count: int
+    survival: float = 0.0
+    last_survivor_bonus: float = 0.0
+    bullet_damage: float = 0.0
+    bullet_kill_bonus: float = 0.0
+    ram_damage: float = 0.0
+    ram_kill_bonus: float = 0.0
+    totals: dict[str, float] = field(default_factory=lambda: dict.fromkeys(SCORE_COLUMNS, 0.0))
+    firsts: int = 0
+    seconds: int = 0
+    thirds: int = 0
+    damage_dealt: dict[str, float] = field(default_factory=lambda: defaultdict(float))
+    is_active: bool = True
+    """False once the robot was halted for bad behaviour: it then scores nothing for the round."""
+
+    def reset_round(self) -> None:
+        """Start a new round's score."""
+        for column in SCORE_COLUMNS:
+            setattr(self, column, 0.0)
+        self.damage_dealt.clear()
+        self.is_active = True
+
+    @property
+    def round_score(self) -> float:
+        """This round's total so far."""
+        return sum(getattr(self, column) for column in SCORE_COLUMNS)
+
+    def score_survival(self) -> None:
+        """Another robot died while this one lives."""
+        if self.is_active:
+            self.survival += rules.SURVIVAL_SCORE
+
+    def score_last_survivor(self, teammates: int = 0) -> None:
+        """This robot is the last one standing."""
+        if self.is_active:
+            self.last_survivor_bonus += rules.last_survivor_bonus(self.robot_count, teammates)
+
+    def score_bullet_damage(self, victim: str, damage: float) -> None:
+        """This robot's bullet did ``damage`` (already capped at the victim's energy)."""
+        if self.is_active:
+            self.bullet_damage += damage
+            self.damage_dealt[victim] += damage
+
+    def score_bullet_kill(self, victim: str) -> float:
+        """This robot's bullet killed ``victim``; returns the bonus."""
+        bonus = rules.bullet_kill_bonus(self.damage_dealt[victim]) if self.is_active else 0.0
+        self.bullet_kill_bonus += bonus
+        return bonus
+
+    def score_ram_damage(self, victim: str) -> None:
+        """This robot rammed ``victim`` and was at fault."""
+        if self.is_active:
+            self.ram_damage += rules.ROBOT_HIT_BONUS
+            self.damage_dealt[victim] += rules.ROBOT_HIT_DAMAGE
+
+    def score_ram_kill(self, victim: str) -> float:
+        """This robot's ram killed ``victim``; returns the bonus."""
+        bonus = rules.ram_kill_bonus(self.damage_dealt[victim]) if self.is_active else 0.0
+        self.ram_kill_bonus += bonus
+        return bonus
+
+    def score_death(self, enemies_remaining: int, is_winner: bool) -> None:
+        """This robot died with ``enemies_remaining`` others alive: count a 1st, 2nd or 3rd place."""
+        if enemies_remaining == 0:
+            if not is_winner:
+                self.firsts += 1
+        elif enemies_remaining == 1:
+            self.seconds += 1
+        elif enemies_remaining == 2:
+            self.thirds += 1
+
+    def set_inactive(self) -> None:
+        """Halted for bad behaviour: this round's score is zeroed."""
+        self.reset_round()
+        self.is_active = False
+
+    def finish_round(self) -> None:
+        """Add this round's score to the battle totals."""
+        for column in SCORE_COLUMNS:
+            self.totals[column] += getattr(self, column)
+
+
+@dataclass(frozen=True, slots=True)
+class RobotResult:
+    """One row of the battle results."""
+
+    rank: int
+    name: str
+    total_score: float
+    survival: float
+    last_survivor_bonus: float
+    bullet_damage: float
+    bullet_kill_bonus: float
+    ram_damage: float
+    ram_kill_bonus: float
+    firsts: int
+    seconds: int
+    thirds: int
+
+    def to_dict(self) -> dict[str, float | int | str]:
+        """The row as a plain dict (for JSON)."""
+        return asdict(self)
+
+
+def rank_results(stats: list[RobotStatistics]) -> list[RobotResult]:
+    """Battle results sorted by total score, descending; tied rows share the last place of the tie."""
+    rows = sorted(stats, key=lambda s: -sum(s.totals.values()))
+    totals = [sum(s.totals.values()) for s in rows]
+    results = []
+    for index, stat in enumerate(rows):
+        place = index + 1
+        while place < len(rows) and totals[place] == totals[index]:
+            place += 1
+        results.append(RobotResult(place, stat.name, totals[index], *(stat.totals[c] for c in SCORE_COLUMNS),
+                                   stat.firsts, stat.seconds, stat.thirds))
+    return results
+
+
+def java_round(value: float) -> int:
+    """Robocode's rounding of scores for display: ``(int)(x + 0.5)``."""
+    return int(value + 0.5)
+
+
+def placement(place: int) -> str:
+    """1 -> '1st', 2 -> '2nd', 11 -> '11th', 22 -> '22nd'."""
+    if 10 <= place % 100 <= 20:
+        return f"{place}th"
+    return f"{place}{ {1: 'st', 2: 'nd', 3: 'rd'}.get(place % 10, 'th') }"
+
+
+def percent(share: float) -> str:
+    """Java's integer percent format (half-even rounding)."""
+    return f"{round(share * 100)}%"
+
+
+def results_table(results: list[RobotResult], num_rounds: int) -> str:
+    """Robocode's results-file text (``-results FILE``), tab-separated, each line ending with a tab."""
+    grand_total = sum(r.total_score for r in results)
+    lines = [f"Results for {num_rounds} rounds",
+             "Robot Name\t    Total Score    \tSurvival\tSurv Bonus\tBullet Dmg\tBullet Bonus\tRam Dmg * 2\t"
+             "Ram Bonus\t 1sts \t 2nds \t 3rds \t"]
+    for r in results:
+        share = r.total_score / grand_total if grand_total else 0.0
+        cells = [f"{placement(r.rank)}: {r.name}", f"{java_round(r.total_score)} ({percent(share)})",
+                 *(str(java_round(getattr(r, c))) for c in SCORE_COLUMNS),
+                 str(r.firsts), str(r.seconds), str(r.thirds)]
+        lines.append("\t".join(cells) + "\t")
+    return "\n".join(lines) + "\n"

@@ -1,0 +1,23 @@
+"""The bot API in both Robocode styles, and the sample bots.
+
+Write a bot by subclassing :class:`Robot` (blocking calls), :class:`AdvancedRobot` (setters and ``execute()``) or
+:class:`RateControlRobot`; see ``docs/bot-api.md``.
+"""
+
+from bots import colors
+from bots.robot import (
+    AdvancedRobot,
+    BotController,
+    Condition,
+    GunTurnCompleteCondition,
+    MoveCompleteCondition,
+    RadarTurnCompleteCondition,
+    RateControlRobot,
+    Robot,
+    TurnCompleteCondition,
+)
+
+__all__ = [
+    "AdvancedRobot", "BotController", "Condition", "GunTurnCompleteCondition", "MoveCompleteCondition",
+    "RadarTurnCompleteCondition", "RateControlRobot", "Robot", "TurnCompleteCondition", "colors",
+]
