@@ -260,13 +260,15 @@ class Battle:
         """Call ``observer`` with a snapshot after every turn (and once at the start of each round)."""
         self._observers.append(observer)
 
-    def run(self) -> BattleResults:
-        """Play every round and return the results."""
+    def run(self, on_round: Callable[[RoundResult], None] | None = None) -> BattleResults:
+        """Play every round and return the results; ``on_round`` is called as each round ends."""
         with self._watchdog:
             while self.round_num + 1 < self.settings.num_rounds:
                 self.start_round()
                 while not self.round_over:
                     self.step()
+                if on_round is not None:
+                    on_round(self.round_results[-1])
         return self.finish()
 
     def start_round(self) -> None:

@@ -5,6 +5,7 @@ Write a bot by subclassing :class:`Robot` (blocking calls), :class:`AdvancedRobo
 """
 
 from bots import colors
+from bots.battle import create_battle, make_controllers, parse_positions
 from bots.robot import (
     AdvancedRobot,
     BotController,
@@ -19,5 +20,6 @@ from bots.robot import (
 
 __all__ = [
     "AdvancedRobot", "BotController", "Condition", "GunTurnCompleteCondition", "MoveCompleteCondition",
-    "RadarTurnCompleteCondition", "RateControlRobot", "Robot", "TurnCompleteCondition", "colors",
+    "RadarTurnCompleteCondition", "RateControlRobot", "Robot", "TurnCompleteCondition", "colors", "create_battle",
+    "make_controllers", "parse_positions",
 ]

@@ -1,0 +1,1 @@
+"""The ``tankarena`` command line."""

@@ -1,0 +1,3 @@
+from tankarena.cli import main
+
+main()

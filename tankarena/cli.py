@@ -1,0 +1,91 @@
+"""The ``tankarena`` command: one small typer app per area, joined here."""
+
+from __future__ import annotations
+
+import json
+import sys
+from pathlib import Path
+from typing import Annotated, NoReturn
+
+import typer
+
+app = typer.Typer(name="tankarena", help="Robocode-style tank battles and an RL arena, headless.",
+                  no_args_is_help=True, add_completion=False, pretty_exceptions_enable=False)
+
+
+def fail(message: str, code: int = 2) -> NoReturn:
+    """Print a one-line error for people and exit non-zero."""
+    typer.echo(f"error: {message}", err=True)
+    raise typer.Exit(code)
+
+
+@app.command()
+def battle(
+    bots: Annotated[list[str], typer.Argument(help="Bots: a built-in name, path/to/file.py:Class or module:Class.")],
+    rounds: Annotated[int, typer.Option("--rounds", "-r", help="Rounds to play.")] = 10,
+    seed: Annotated[int | None, typer.Option(help="Seed: the same seed gives the same battle.")] = None,
+    width: Annotated[int, typer.Option(help="Battlefield width (400-5000).")] = 800,
+    height: Annotated[int, typer.Option(help="Battlefield height (400-5000).")] = 600,
+    gun_cooling_rate: Annotated[float, typer.Option(help="Gun heat lost per turn.")] = 0.1,
+    inactivity_time: Annotated[int, typer.Option(help="Turns before the inactivity zap.")] = 450,
+    positions: Annotated[str | None, typer.Option(
+        help="Fixed starts as Robocode's initialPositions: '(50,50,0),(?,?,90)'.")] = None,
+    hide_enemy_names: Annotated[bool, typer.Option(help="Robots see anonymous enemy names.")] = False,
+    results: Annotated[Path | None, typer.Option(help="Write Robocode's results file here.")] = None,
+    as_json: Annotated[bool, typer.Option("--json", help="Print machine-readable results.")] = False,
+) -> None:
+    """Run a headless battle and print Robocode's results table."""
+    from arena import BattleSettings
+    from bots import create_battle, parse_positions
+    from bots.loader import BotLoadError
+
+    if len(bots) < 1:
+        fail("name at least one bot, e.g. 'tankarena battle SpinBot Walls'")
+    try:
+        settings = BattleSettings(width=width, height=height, num_rounds=rounds, gun_cooling_rate=gun_cooling_rate,
+                                  inactivity_time=inactivity_time, hide_enemy_names=hide_enemy_names)
+        fixed = parse_positions(positions) if positions else None
+        the_battle = create_battle(bots, settings, seed=seed, positions=fixed)
+    except (BotLoadError, ValueError) as exc:
+        fail(str(exc))
+    outcome = _run_with_progress(the_battle, rounds)
+    for fault in outcome.faults:
+        last_line = fault.detail.strip().splitlines()[-1] if fault.detail.strip() else fault.reason
+        typer.echo(f"warning: {fault.name} was stopped in round {fault.round + 1}, turn {fault.time} "
+                   f"({fault.reason}): {last_line}", err=True)
+    if results is not None:
+        try:
+            results.write_text(outcome.table())
+        except OSError as exc:
+            fail(f"cannot write the results file {results}: {exc.strerror}")
+    if as_json:
+        typer.echo(json.dumps(outcome.to_dict(), indent=2))
+    else:
+        typer.echo(outcome.table(), nl=False)
+
+
+def _run_with_progress(the_battle, rounds: int):  # noqa: ANN001, ANN202 - arena types imported lazily
+    """Run a battle, with a progress bar on a terminal."""
+    if not sys.stderr.isatty():
+        return the_battle.run()
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
+
+    with Progress(TextColumn("rounds"), BarColumn(), MofNCompleteColumn(), TimeRemainingColumn(),
+                  transient=True) as progress:
+        task = progress.add_task("battle", total=rounds)
+        return the_battle.run(on_round=lambda _result: progress.advance(task))
+
+
+@app.command(name="bots")
+def list_bots() -> None:
+    """List the built-in bots."""
+    from bots.samples import SAMPLE_BOTS, describe
+
+    width = max(len(name) for name in SAMPLE_BOTS)
+    for name in SAMPLE_BOTS:
+        typer.echo(f"{name:<{width}}  {describe(name)}")
+
+
+def main() -> None:
+    """Entry point of the ``tankarena`` command."""
+    app()
