@@ -1,0 +1,146 @@
+"""The look-up table learner: tabular Q-learning (or SARSA) over a quantised state layout.
+
+A table is saved as an ``.npz`` of plain arrays (no pickle): the values, the visit counts, and JSON texts with
+its layout and settings, so a table can never be loaded into a pilot with a different state layout.
+"""
+
+from __future__ import annotations
+
+import json
+import zipfile
+from dataclasses import asdict, dataclass
+from pathlib import Path
+from typing import Literal
+
+import numpy as np
+
+from brains.base import BrainFileError, StateLayout, Transition, check_layout
+
+FORMAT = "tankarena-lut-1"
+"""The format tag written into every table file."""
+
+
+@dataclass(frozen=True, slots=True)
+class TabularSettings:
+    """Hyper-parameters of the tabular learner."""
+
+    algorithm: Literal["q-learning", "sarsa"] = "q-learning"
+    """Off-policy Q-learning (bootstraps from the best next action) or on-policy SARSA (the chosen one)."""
+    learning_rate: float = 0.1
+    """Step size alpha of each update."""
+    discount: float = 0.9
+    """Discount gamma per decision (one held action)."""
+    initial_value: float = 0.0
+    """Value every cell starts with."""
+
+    def __post_init__(self) -> None:
+        if self.algorithm not in ("q-learning", "sarsa"):
+            raise ValueError(f"the algorithm is 'q-learning' or 'sarsa', not {self.algorithm!r}")
+        if not 0 < self.learning_rate <= 1:
+            raise ValueError(f"the learning rate must be in (0, 1], not {self.learning_rate}")
+        if not 0 <= self.discount <= 1:
+            raise ValueError(f"the discount must be in [0, 1], not {self.discount}")
+
+
+class LookupTableBrain:
+    """Q-values in a table with one row per quantised state and one column per action."""
+
+    kind = "lut"
+
+    def __init__(self, layout: StateLayout, n_actions: int, settings: TabularSettings | None = None,
+                 rng: np.random.Generator | None = None) -> None:
+        self.layout = layout
+        self.n_actions = n_actions
+        self.settings = settings or TabularSettings()
+        self.rng = rng if rng is not None else np.random.default_rng()
+        self.q = np.full((layout.n_states, n_actions), self.settings.initial_value)
+        self.visits = np.zeros((layout.n_states, n_actions), dtype=np.int64)
+        self.epsilon = 0.0
+        self.rounds_trained = 0
+        """Rounds of training behind this table (kept in the file, for ``--resume`` and reports)."""
+
+    # --- playing and learning ------------------------------------------------------------------------------
+    def q_values(self, state: np.ndarray) -> np.ndarray:
+        """The table's row for a raw state."""
+        return self.q[self.layout.index(state)]
+
+    def act(self, state: np.ndarray, explore: bool = False) -> int:
+        """Greedy action (first best on ties), or epsilon-greedy with random tie-breaks when ``explore``."""
+        row = self.q[self.layout.index(state)]
+        if not explore:
+            return int(np.argmax(row))
+        if self.rng.random() < self.epsilon:
+            return int(self.rng.integers(self.n_actions))
+        best = np.flatnonzero(row == row.max())
+        return int(best[0] if len(best) == 1 else self.rng.choice(best))
+
+    def learn(self, transition: Transition) -> float:
+        """One Q-learning or SARSA update; returns the TD error before the update."""
+        s = self.layout.index(transition.state)
+        a = transition.action
+        target = transition.reward
+        if not transition.done:
+            row = self.q[self.layout.index(transition.next_state)]
+            if self.settings.algorithm == "sarsa" and transition.next_action is not None:
+                target += self.settings.discount * row[transition.next_action]
+            else:
+                target += self.settings.discount * row.max()
+        error = float(target - self.q[s, a])
+        self.q[s, a] += self.settings.learning_rate * error
+        self.visits[s, a] += 1
+        return error
+
+    @property
+    def states_visited(self) -> int:
+        """Rows with at least one update."""
+        return int(np.count_nonzero(self.visits.sum(axis=1)))
+
+    # --- files ---------------------------------------------------------------------------------------------
+    def save(self, path: Path) -> None:
+        """Write the table as a pickle-free ``.npz`` (atomically: a crash never leaves half a file)."""
+        path = Path(path)
+        path.parent.mkdir(parents=True, exist_ok=True)
+        meta = {"format": FORMAT, "kind": self.kind, "layout": self.layout.to_dict(),
+                "settings": asdict(self.settings), "n_actions": self.n_actions,
+                "rounds_trained": self.rounds_trained, "epsilon": self.epsilon}
+        tmp = path.with_name(path.name + ".tmp.npz")
+        np.savez_compressed(tmp, q=self.q, visits=self.visits, meta=np.array(json.dumps(meta)))
+        tmp.replace(path)
+
+    @classmethod
+    def load(cls, path: Path, layout: StateLayout | None = None, rng: np.random.Generator | None = None
+             ) -> LookupTableBrain:
+        """Read a table saved by :meth:`save`; with ``layout``, refuse a table made for another layout."""
+        path = Path(path)
+        if not path.is_file():
+            raise BrainFileError(f"no table file at {path}")
+        try:
+            with np.load(path, allow_pickle=False) as data:
+                arrays = {name: data[name] for name in data.files}
+        except (zipfile.BadZipFile, ValueError, OSError, EOFError) as exc:
+            raise BrainFileError(f"{path} is not a tankarena look-up table (.npz): {exc}") from None
+        if not {"q", "visits", "meta"} <= arrays.keys():
+            raise BrainFileError(f"{path} is an .npz file but not a tankarena look-up table "
+                                 f"(it holds {sorted(arrays)}, a table holds q, visits and meta)")
+        try:
+            meta = json.loads(str(arrays["meta"]))
+            found = StateLayout.from_dict(meta["layout"])
+            settings = TabularSettings(**meta["settings"])
+            n_actions = int(meta["n_actions"])
+        except (ValueError, KeyError, TypeError) as exc:
+            raise BrainFileError(f"{path} has an unreadable table description: {exc}") from None
+        if meta.get("format") != FORMAT:
+            raise BrainFileError(f"{path} has table format {meta.get('format')!r}; this version reads "
+                                 f"{FORMAT!r}")
+        if layout is not None:
+            check_layout(layout, found, path)
+        if arrays["q"].shape != (found.n_states, n_actions) or arrays["visits"].shape != arrays["q"].shape:
+            raise BrainFileError(f"{path} holds a table of shape {arrays['q'].shape}, but its layout "
+                                 f"{found.describe()} with {n_actions} actions needs "
+                                 f"{(found.n_states, n_actions)}")
+        brain = cls(found, n_actions, settings, rng)
+        brain.q = arrays["q"].astype(np.float64)
+        brain.visits = arrays["visits"].astype(np.int64)
+        brain.rounds_trained = int(meta.get("rounds_trained", 0))
+        brain.epsilon = float(meta.get("epsilon", 0.0))
+        return brain
