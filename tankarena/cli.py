@@ -9,6 +9,8 @@ from typing import Annotated, NoReturn
 
 import typer
 
+from tankarena import tournament_cmd
+
 app = typer.Typer(name="tankarena", help="Robocode-style tank battles and an RL arena, headless.",
                   no_args_is_help=True, add_completion=False, pretty_exceptions_enable=False)
 
@@ -84,6 +86,10 @@ def list_bots() -> None:
     width = max(len(name) for name in SAMPLE_BOTS)
     for name in SAMPLE_BOTS:
         typer.echo(f"{name:<{width}}  {describe(name)}")
+
+
+app.command()(tournament_cmd.tournament)
+app.command()(tournament_cmd.report)
 
 
 def main() -> None:

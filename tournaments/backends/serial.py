@@ -1,0 +1,21 @@
+"""Every match in this process, one after another: simplest to debug, but a bot that exhausts memory or
+crashes the interpreter takes the tournament with it (the process backend isolates them)."""
+
+from __future__ import annotations
+
+from collections.abc import Iterator, Sequence
+
+from tournaments.config import TournamentConfig
+from tournaments.match import BotCache, play_match
+from tournaments.record import MatchRecord
+from tournaments.schedule import Match
+
+
+class SerialBackend:
+    """Plays the matches in the calling (main) thread."""
+
+    def run(self, config: TournamentConfig, matches: Sequence[Match]) -> Iterator[MatchRecord]:
+        """Play each match in turn."""
+        cache = BotCache()
+        for match in matches:
+            yield play_match(config, match, cache)

@@ -1,0 +1,87 @@
+"""Play one match in this process and turn its outcome, or its failure, into a :class:`MatchRecord`."""
+
+from __future__ import annotations
+
+import time
+import traceback
+from collections.abc import Callable
+
+from arena import BattleResults
+from bots import Robot, create_battle
+from tournaments.config import TournamentConfig
+from tournaments.record import BotTotals, Fault, MatchRecord, trim_detail
+from tournaments.schedule import Match
+
+BotResolver = Callable[[str], type[Robot]]
+"""Turns a bot spec into its class (``bots.loader.load_bot_class``, or a cache around it)."""
+
+
+class BotCache:
+    """Loads each bot class once per process: a worker plays many matches with the same bots.
+
+    ``aliases`` maps a spec to where it is loaded from instead (a copy of its file shipped to this machine).
+    """
+
+    def __init__(self, aliases: dict[str, str] | None = None) -> None:
+        self._classes: dict[str, type[Robot]] = {}
+        self._aliases = aliases or {}
+
+    def __call__(self, spec: str) -> type[Robot]:
+        if spec not in self._classes:
+            from bots.loader import load_bot_class
+
+            self._classes[spec] = load_bot_class(self._aliases.get(spec, spec))
+        return self._classes[spec]
+
+
+def play_match(config: TournamentConfig, match: Match, resolve: BotResolver) -> MatchRecord:
+    """Run ``match`` here (in the main thread, where the engine's hang watchdog works) and record it.
+
+    A bot that raises, hangs or skips turns is a fault inside an ``ok`` match (the engine disables it and
+    plays on); a bot that cannot be loaded, memory running out or an engine error makes the match ``failed``.
+    """
+    from bots.loader import BotLoadError
+
+    specs = tuple(config.bots[i] for i in match.bots)
+    started = time.perf_counter()
+    try:
+        classes = [resolve(spec) for spec in specs]
+        battle = create_battle(classes, config.battle_settings(match.rounds), seed=match.seed)
+        names = battle.names
+        results = battle.run()
+    except BotLoadError as exc:
+        return failed_record(config, match, f"cannot load a bot: {exc}", time.perf_counter() - started)
+    except MemoryError:
+        return failed_record(config, match, "out of memory (MemoryError) while playing the match",
+                             time.perf_counter() - started)
+    except Exception as exc:  # noqa: BLE001 - an engine bug fails this match, not the tournament
+        detail = trim_detail(traceback.format_exc())
+        return failed_record(config, match, f"engine error: {type(exc).__name__}: {exc}\n{detail}",
+                             time.perf_counter() - started)
+    return _record(match, specs, names, results, time.perf_counter() - started)
+
+
+def failed_record(config: TournamentConfig, match: Match, reason: str, elapsed: float = 0.0) -> MatchRecord:
+    """The record of a match that could not be played to its end."""
+    specs = tuple(config.bots[i] for i in match.bots)
+    return MatchRecord(match.index, specs, match.seed, match.first_round, match.rounds, "failed", reason,
+                       elapsed=elapsed)
+
+
+def _record(match: Match, specs: tuple[str, ...], names: list[str], results: BattleResults,
+            elapsed: float) -> MatchRecord:
+    position = {name: i for i, name in enumerate(names)}
+    rows = {row.name: row for row in results.robots}
+    totals = tuple(
+        BotTotals(row.total_score, row.survival, row.last_survivor_bonus, row.bullet_damage,
+                  row.bullet_kill_bonus, row.ram_damage, row.ram_kill_bonus, row.firsts, row.seconds,
+                  row.thirds)
+        for row in (rows[name] for name in names))
+    faults = tuple(Fault(position[f.name], f.round, f.time, f.reason, trim_detail(f.detail))
+                   for f in results.faults)
+    return MatchRecord(
+        match.index, specs, match.seed, match.first_round, match.rounds, "ok",
+        winners=tuple(None if r.winner is None else position[r.winner] for r in results.rounds),
+        turns=tuple(r.turns for r in results.rounds),
+        scores=tuple(tuple(r.scores[name] for name in names) for r in results.rounds),
+        totals=totals, faults=faults, elapsed=elapsed)
