@@ -111,7 +111,7 @@ class PygameBackend:
                           max(1, round(width * self.scale)))
 
     def text(self, position: Point, text: str, color: RGB, size: float, anchor: str = "center") -> None:
-        pixels = max(10, round(size * self.scale))
+        pixels = max(11, round(size * self.scale))
         key = (text, color, pixels)
         image = self._texts.get(key)
         if image is None:
@@ -165,6 +165,18 @@ _RADAR = [(-7, 0), (-5, 3), (5, 3), (7, 0), (4, 1.5), (-4, 1.5)]
 _TURRET_RADIUS = 7.0
 
 
+def tank_colors(robot: RobotSnapshot) -> dict[str, RGB]:
+    """The colours a robot is drawn in: its own, or Robocode's defaults, with the shades made from them."""
+    body = robot.body_color or DEFAULT_BODY_COLOR
+    gun = robot.gun_color or DEFAULT_BODY_COLOR
+    radar = robot.radar_color or DEFAULT_BODY_COLOR
+    scan = robot.scan_color or DEFAULT_SCAN_COLOR
+    return {"body": body, "tread": _shade(body, 0.55), "nose": _shade(body, 1.35), "body_edge": _edge(body),
+            "gun": gun, "gun_edge": _edge(gun), "radar": radar, "radar_edge": _edge(radar),
+            "bullet": robot.bullet_color or DEFAULT_BULLET_COLOR, "scan": scan,
+            "scan_on_ground": _mix(BACKGROUND, scan, SCAN_ALPHA / 255)}
+
+
 def draw_scan(backend: DrawBackend, robot: RobotSnapshot) -> None:
     """The radar's sweep of the last turn: a see-through sector in the scan colour."""
     sweep = robot.scan_sweep
@@ -179,29 +191,31 @@ def draw_scan(backend: DrawBackend, robot: RobotSnapshot) -> None:
 def draw_tank(backend: DrawBackend, robot: RobotSnapshot) -> None:
     """Body (treads, hull and a lighter nose at the front), gun and radar, each at its own heading."""
     x, y = robot.x, robot.y
-    body = robot.body_color or DEFAULT_BODY_COLOR
-    gun = robot.gun_color or DEFAULT_BODY_COLOR
-    radar = robot.radar_color or DEFAULT_BODY_COLOR
+    colors = tank_colors(robot)
     for tread in _TREADS:
-        backend.polygon(_local(x, y, robot.heading, tread), _shade(body, 0.55))
-    backend.polygon(_local(x, y, robot.heading, _HULL), body)
-    backend.polygon(_local(x, y, robot.heading, _NOSE), _shade(body, 1.35))
+        track = _local(x, y, robot.heading, tread)
+        backend.polygon(track, colors["tread"])
+        backend.outline(track, colors["body_edge"])
+    hull = _local(x, y, robot.heading, _HULL)
+    backend.polygon(hull, colors["body"])
+    backend.outline(hull, colors["body_edge"])
+    backend.polygon(_local(x, y, robot.heading, _NOSE), colors["nose"])
     barrel = _local(x, y, robot.gun_heading, _GUN)
-    backend.polygon(barrel, gun)
-    backend.outline(barrel, _edge(gun))
-    backend.circle((x, y), _TURRET_RADIUS + 1, _edge(gun))
-    backend.circle((x, y), _TURRET_RADIUS, gun)
+    backend.polygon(barrel, colors["gun"])
+    backend.outline(barrel, colors["gun_edge"])
+    backend.circle((x, y), _TURRET_RADIUS + 1, colors["gun_edge"])
+    backend.circle((x, y), _TURRET_RADIUS, colors["gun"])
     dish = _local(x, y, robot.radar_heading, _RADAR)
-    backend.polygon(dish, radar)
-    backend.outline(dish, _edge(radar))
+    backend.polygon(dish, colors["radar"])
+    backend.outline(dish, colors["radar_edge"])
 
 
 def draw_labels(backend: DrawBackend, robot: RobotSnapshot) -> None:
     """Energy bar and value above the tank, its name below."""
     x, y = robot.x, robot.y
     fraction = max(0.0, min(robot.energy / 100.0, 1.0))
-    bar = (0, 200, 0) if fraction > 0.5 else (230, 200, 0) if fraction > 0.25 else (220, 30, 30)
-    backend.polygon([(x - 18, y + 23), (x - 18, y + 27), (x + 18, y + 27), (x + 18, y + 23)], (70, 70, 70))
+    bar = _BARS[0] if fraction > 0.5 else _BARS[1] if fraction > 0.25 else _BARS[2]
+    backend.polygon([(x - 18, y + 23), (x - 18, y + 27), (x + 18, y + 27), (x + 18, y + 23)], _BARS[3])
     if fraction > 0:
         right = x - 18 + 36 * fraction
         backend.polygon([(x - 18, y + 23), (x - 18, y + 27), (right, y + 27), (right, y + 23)], bar)
@@ -215,19 +229,33 @@ def draw_bullet(backend: DrawBackend, bullet: BulletSnapshot, color: RGB) -> Non
         backend.circle((bullet.x, bullet.y), math.sqrt(2.5 * bullet.power), color)
     elif bullet.state == "hit_wall":
         if bullet.frame < 2:
-            backend.circle((bullet.x, bullet.y), 3 - bullet.frame, (255, 200, 80))
+            backend.circle((bullet.x, bullet.y), 3 - bullet.frame, _SPARK)
     elif bullet.frame < HIT_EXPLOSION_TURNS:
         size = 6 + 8 * math.sqrt(bullet.power)
         draw_explosion(backend, (bullet.x, bullet.y), size, bullet.frame / HIT_EXPLOSION_TURNS)
 
 
+_FIRE = ((230, 70, 10), (255, 160, 30), (255, 245, 170))
+_SPARK = (255, 200, 80)
+_BARS = ((0, 200, 0), (230, 200, 0), (220, 30, 30), (70, 70, 70))
+_FADE_STEPS = 24
+
+
 def draw_explosion(backend: DrawBackend, center: Point, size: float, progress: float) -> None:
     """A fireball of radius up to ``size`` that flares up and fades out as ``progress`` goes from 0 to 1."""
     radius = size * min(1.0, 0.35 + 2.5 * progress) * (1.0 - 0.5 * max(0.0, progress - 0.6))
-    fade = max(0.0, (progress - 0.3) / 0.7)
-    backend.circle(center, radius, _mix((230, 70, 10), BACKGROUND, fade))
-    backend.circle(center, radius * 0.65, _mix((255, 160, 30), BACKGROUND, fade))
-    backend.circle(center, radius * 0.35, _mix((255, 245, 170), BACKGROUND, fade))
+    fade = round(_FADE_STEPS * max(0.0, (progress - 0.3) / 0.7)) / _FADE_STEPS
+    for color, part in zip(_FIRE, (1.0, 0.65, 0.35), strict=True):
+        backend.circle(center, radius * part, _mix(color, BACKGROUND, fade))
+
+
+def palette_colors(robots: Sequence[RobotSnapshot]) -> list[RGB]:
+    """The colours frames of these robots show, but for anti-aliased text and overlaps: for a GIF palette."""
+    fire = [_mix(color, BACKGROUND, step / _FADE_STEPS) for color in _FIRE for step in range(_FADE_STEPS)]
+    colors = [BACKGROUND, TEXT_COLOR, _SPARK, *_BARS, *fire]
+    for robot in robots:
+        colors.extend(tank_colors(robot).values())
+    return list(dict.fromkeys(colors))
 
 
 def draw_battle(backend: DrawBackend, snapshot: TurnSnapshot, deaths: Mapping[int, int]) -> None:
@@ -276,7 +304,7 @@ class Renderer:
     def draw_surface(self, snapshot: TurnSnapshot, deaths: Mapping[int, int] | None = None) -> pygame.Surface:
         """Draw a turn onto :attr:`surface` (``deaths``: robot index -> turn it died, for its explosion)."""
         draw_battle(self.backend, snapshot, deaths or {})
-        self.backend.text((6, self.height - 6), self.heading(snapshot), TEXT_COLOR, 15, anchor="topleft")
+        self.backend.text((6, self.height - 6), self.heading(snapshot), TEXT_COLOR, 18, anchor="topleft")
         return self.surface
 
     def draw(self, snapshot: TurnSnapshot, deaths: Mapping[int, int] | None = None) -> np.ndarray:

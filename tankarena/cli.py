@@ -9,7 +9,7 @@ from typing import Annotated, NoReturn
 
 import typer
 
-from tankarena import tournament_cmd
+from tankarena import replay_cmd, tournament_cmd
 
 app = typer.Typer(name="tankarena", help="Robocode-style tank battles and an RL arena, headless.",
                   no_args_is_help=True, add_completion=False, pretty_exceptions_enable=False)
@@ -35,6 +35,10 @@ def battle(
     hide_enemy_names: Annotated[bool, typer.Option(help="Robots see anonymous enemy names.")] = False,
     results: Annotated[Path | None, typer.Option(help="Write Robocode's results file here.")] = None,
     as_json: Annotated[bool, typer.Option("--json", help="Print machine-readable results.")] = False,
+    record: Annotated[Path | None, typer.Option(help="Record every turn into this file for 'tankarena replay'.",
+                                                show_default=False)] = None,
+    watch: Annotated[bool, typer.Option("--watch", help="Watch the battle in a window as it runs.")] = False,
+    tps: Annotated[float, typer.Option(help="Turns per second with --watch.")] = 30.0,
 ) -> None:
     """Run a headless battle and print Robocode's results table."""
     from arena import BattleSettings
@@ -50,7 +54,9 @@ def battle(
         the_battle = create_battle(bots, settings, seed=seed, positions=fixed)
     except (BotLoadError, ValueError) as exc:
         fail(str(exc))
+    finish_outputs = replay_cmd.live_outputs(the_battle, record, watch, tps)
     outcome = _run_with_progress(the_battle, rounds)
+    finish_outputs(outcome)
     for fault in outcome.faults:
         last_line = fault.detail.strip().splitlines()[-1] if fault.detail.strip() else fault.reason
         typer.echo(f"warning: {fault.name} was stopped in round {fault.round + 1}, turn {fault.time} "
@@ -90,6 +96,7 @@ def list_bots() -> None:
 
 app.command()(tournament_cmd.tournament)
 app.command()(tournament_cmd.report)
+app.command()(replay_cmd.replay)
 
 
 def main() -> None:
