@@ -1,0 +1,217 @@
+"""The seed study's macro actions, radar lock, gun rule and state quantisation, as pure functions.
+
+``shared/seeds/003_*.txt``: the learner only chooses how to move (four macro actions); the radar stays locked
+on the enemy and one fixed gun rule aims and fires, the same for every learner, so comparing learners compares
+movement policies. The Gymnasium/PettingZoo environments (``action_mode="discrete"``) and the learners in
+``brains/`` drive their tanks through :func:`orders`. Angles are Robocode's: radians, 0 = north, clockwise;
+y grows upwards.
+
+- **Actions** (:class:`Action`), a heading relative to the absolute bearing ``b`` to the enemy: circle
+  clockwise (``b - 90 deg``), circle anticlockwise (``b + 90 deg``), towards (``b``), away (``b + 180 deg``).
+  The body turns the short way, and drives backwards when the heading is over 90 degrees off, at full speed.
+- **Radar lock** (:func:`radar_turn`): with a scan from the last turn the radar turns twice the angle to the
+  enemy, so it sweeps across it every turn; otherwise it spins.
+- **Gun rule** (:class:`FireRule`, :func:`aim`): circular targeting from the last two scans (speed and turn
+  rate held, path clamped to the field); power 3 up to 300 px, else 2; fired only when the gun is cool, the
+  scan is at most one turn old, the gun is within half the angle a tank spans at that distance, and 0.5 energy
+  remains.
+- **State** (:func:`study_state`, :func:`quantise`, :func:`state_index`): x as a fraction of the field width
+  (8 levels), y as a fraction of its height (6), distance to the enemy over 0-1000 px (4) and absolute bearing
+  to it over 0-360 deg (4): 768 states.
+"""
+
+from __future__ import annotations
+
+import enum
+import math
+from dataclasses import dataclass
+
+from arena import rules
+
+STUDY_LEVELS = (8, 6, 4, 4)
+"""Levels of the study's state features: x, y, distance, absolute bearing."""
+STUDY_RANGES = ((0.0, 1.0), (0.0, 1.0), (0.0, 1000.0), (0.0, 2 * math.pi))
+"""Range of each raw feature of :func:`study_state`; values outside fall into the first or last level."""
+NUM_STATES = math.prod(STUDY_LEVELS)
+"""Number of quantised states (768)."""
+MOVE_DISTANCE = 100.0
+"""Distance a macro action asks for each turn: far enough that the tank keeps full speed."""
+
+_HALF_PI = math.pi / 2
+_TWO_PI = 2 * math.pi
+_HALF = rules.ROBOT_HALF_SIZE
+
+
+class Action(enum.IntEnum):
+    """The study's four macro actions, in table-column order."""
+
+    CLOCKWISE = 0
+    """Circle the enemy clockwise."""
+    ANTICLOCKWISE = 1
+    """Circle the enemy anticlockwise."""
+    TOWARDS = 2
+    """Drive straight at the enemy."""
+    AWAY = 3
+    """Drive straight away from the enemy."""
+
+
+NUM_ACTIONS = len(Action)
+"""Number of macro actions (4)."""
+
+_HEADING_OFFSET = (-_HALF_PI, _HALF_PI, 0.0, math.pi)
+
+
+@dataclass(frozen=True, slots=True)
+class EnemyTrack:
+    """What the radar last saw of an enemy, in field coordinates."""
+
+    x: float
+    y: float
+    heading: float
+    velocity: float
+    energy: float
+    time: int
+    """Turn of the scan."""
+    turn_rate: float = 0.0
+    """Heading change per turn between the last two scans (radians)."""
+
+
+@dataclass(frozen=True, slots=True)
+class Orders:
+    """One turn's commands: what a controller writes into :class:`arena.Commands` (or a bot sets)."""
+
+    distance: float
+    """Distance to move, pixels; negative is backwards."""
+    body_turn: float
+    """Body turn, radians, right positive."""
+    gun_turn: float
+    """Gun turn, radians, right positive."""
+    radar_turn: float
+    """Radar turn, radians, right positive."""
+    fire_power: float | None
+    """Power of the bullet to fire, or None."""
+
+
+@dataclass(frozen=True, slots=True)
+class FireRule:
+    """The shared gun: circular targeting with power chosen by distance."""
+
+    near_distance: float = 300.0
+    """Up to this distance the gun fires ``near_power``."""
+    near_power: float = 3.0
+    """Bullet power at short range."""
+    far_power: float = 2.0
+    """Bullet power beyond ``near_distance``."""
+    reserve_energy: float = 0.5
+    """Never fire below this much energy left after the shot."""
+    aim_tolerance: float = 0.5
+    """Fire when the gun is within this fraction of the angle a tank (36 px) spans at the target."""
+    max_scan_age: int = 1
+    """Fire only on a scan at most this many turns old."""
+
+    def power(self, distance: float, energy: float) -> float:
+        """The bullet power for a shot at ``distance`` with ``energy`` left (0 = do not fire)."""
+        power = self.near_power if distance <= self.near_distance else self.far_power
+        power = min(power, energy - self.reserve_energy)
+        return power if power >= rules.MIN_BULLET_POWER else 0.0
+
+
+def track_enemy(previous: EnemyTrack | None, x: float, y: float, heading: float, bearing: float,
+                distance: float, enemy_heading: float, enemy_velocity: float, enemy_energy: float,
+                time: int) -> EnemyTrack:
+    """The track after a scan seen from ``(x, y)`` with body ``heading`` (``bearing`` relative to it)."""
+    absolute = heading + bearing
+    turn_rate = 0.0
+    if previous is not None and 0 < time - previous.time <= 3:
+        turn_rate = rules.normal_relative_angle(enemy_heading - previous.heading) / (time - previous.time)
+    return EnemyTrack(x + distance * math.sin(absolute), y + distance * math.cos(absolute), enemy_heading,
+                      enemy_velocity, enemy_energy, time, turn_rate)
+
+
+def bearing_to(x: float, y: float, target_x: float, target_y: float) -> float:
+    """Absolute bearing from ``(x, y)`` to the target, in [0, 2 pi)."""
+    return rules.normal_absolute_angle(math.atan2(target_x - x, target_y - y))
+
+
+def steer(action: int, x: float, y: float, heading: float, target_x: float,
+          target_y: float) -> tuple[float, float]:
+    """Body turn (radians, right positive) and distance (px, negative: backwards) for a turn of ``action``."""
+    desired = bearing_to(x, y, target_x, target_y) + _HEADING_OFFSET[action]
+    turn = rules.normal_relative_angle(desired - heading)
+    if abs(turn) > _HALF_PI:
+        return rules.normal_relative_angle(turn + math.pi), -MOVE_DISTANCE
+    return turn, MOVE_DISTANCE
+
+
+def radar_turn(x: float, y: float, radar_heading: float, enemy: EnemyTrack | None, time: int) -> float:
+    """Radar turn for this turn: twice the offset to a scan from the last turn (a lock), else a full spin."""
+    if enemy is None or time - enemy.time > 1:
+        return _TWO_PI
+    offset = rules.normal_relative_angle(bearing_to(x, y, enemy.x, enemy.y) - radar_heading)
+    return 2.0 * offset if offset != 0 else 0.1
+
+
+def aim(x: float, y: float, enemy: EnemyTrack, power: float, time: int, width: float, height: float) -> float:
+    """Absolute gun heading to meet the enemy, predicted on its circle, by a bullet of ``power`` fired now."""
+    speed = rules.bullet_speed(max(power, rules.MIN_BULLET_POWER))
+    px, py, heading = enemy.x, enemy.y, enemy.heading
+    velocity, turn_rate = enemy.velocity, enemy.turn_rate
+    for _ in range(time - enemy.time):  # catch up from the scan to now
+        heading += turn_rate
+        px = min(max(px + velocity * math.sin(heading), _HALF), width - _HALF)
+        py = min(max(py + velocity * math.cos(heading), _HALF), height - _HALF)
+    flight = 0
+    while flight < 200 and flight * speed < math.hypot(px - x, py - y):
+        flight += 1
+        heading += turn_rate
+        px = min(max(px + velocity * math.sin(heading), _HALF), width - _HALF)
+        py = min(max(py + velocity * math.cos(heading), _HALF), height - _HALF)
+    return bearing_to(x, y, px, py)
+
+
+def on_target(x: float, y: float, gun_heading: float, aim_heading: float, enemy: EnemyTrack,
+              tolerance: float) -> bool:
+    """Whether a bullet along ``gun_heading`` is close enough to ``aim_heading`` to fire."""
+    distance = max(math.hypot(enemy.x - x, enemy.y - y), 1.0)
+    allowed = tolerance * math.atan(rules.ROBOT_SIZE / distance)
+    return abs(rules.normal_relative_angle(aim_heading - gun_heading)) <= allowed
+
+
+def orders(action: int, x: float, y: float, heading: float, gun_heading: float, radar_heading: float,
+           gun_heat: float, energy: float, enemy: EnemyTrack | None, time: int, width: float, height: float,
+           rule: FireRule = FireRule()) -> Orders:
+    """One turn of a macro action with the radar lock and the gun rule.
+
+    With no enemy seen yet the tank steers relative to the field's centre, the radar spins, the gun waits.
+    """
+    if enemy is None:
+        body_turn, distance = steer(action, x, y, heading, width / 2, height / 2)
+        return Orders(distance, body_turn, 0.0, _TWO_PI, None)
+    body_turn, distance = steer(action, x, y, heading, enemy.x, enemy.y)
+    power = rule.power(math.hypot(enemy.x - x, enemy.y - y), energy)
+    gun_target = aim(x, y, enemy, power, time, width, height)
+    fire = (power > 0 and gun_heat == 0 and time - enemy.time <= rule.max_scan_age
+            and on_target(x, y, gun_heading, gun_target, enemy, rule.aim_tolerance))
+    return Orders(distance, body_turn, rules.normal_relative_angle(gun_target - gun_heading),
+                  radar_turn(x, y, radar_heading, enemy, time), power if fire else None)
+
+
+def study_state(x: float, y: float, enemy_x: float, enemy_y: float, width: float,
+                height: float) -> tuple[float, float, float, float]:
+    """The raw study state: x / width, y / height, distance (px) and absolute bearing (rad) to the enemy."""
+    return x / width, y / height, math.hypot(enemy_x - x, enemy_y - y), bearing_to(x, y, enemy_x, enemy_y)
+
+
+def quantise(state: tuple[float, float, float, float]) -> tuple[int, int, int, int]:
+    """The level of each feature of a raw study state (x 0..7, y 0..5, distance 0..3, bearing 0..3)."""
+    levels = tuple(min(max(int((value - low) * count / (high - low)), 0), count - 1)
+                   for value, (low, high), count in zip(state, STUDY_RANGES, STUDY_LEVELS, strict=True))
+    return levels  # type: ignore[return-value]
+
+
+def state_index(state: tuple[float, float, float, float]) -> int:
+    """The flat index (C order over :data:`STUDY_LEVELS`) of a raw study state, in ``range(NUM_STATES)``."""
+    index = 0
+    for level, count in zip(quantise(state), STUDY_LEVELS, strict=True):
+        index = index * count + level
+    return index
