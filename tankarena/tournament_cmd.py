@@ -58,7 +58,6 @@ def tournament(
     )] = 600.0,
 ) -> None:
     """Run a tournament: every match's result appended to --out as it ends, then a summary and report."""
-    from bots.loader import BotLoadError
     from rich.console import Console
 
     from tankarena.cli import fail
@@ -66,6 +65,7 @@ def tournament(
     from tournaments.backends import BACKENDS
     from tournaments.progress import NoProgress, ProgressBar
     from tournaments.report import REPORT_MD
+    from tournaments.runner import check_bots
     from tournaments.store import CONFIG_FILE, StoreError
     from tournaments.tables import print_summary
 
@@ -88,7 +88,8 @@ def tournament(
     resuming = resume and (out / CONFIG_FILE).exists()
     try:
         config = _config(given, out if resuming else None)
-    except (ValueError, StoreError) as exc:
+        check_bots(config)
+    except (ValueError, StoreError) as exc:  # BotLoadError is a ValueError
         fail(str(exc))
     options = RunOptions(backend=backend, workers=workers, memory_limit_mb=memory_limit or None,  # type: ignore[arg-type]
                          match_timeout=match_timeout or None, ray_address=ray_address)
@@ -99,7 +100,7 @@ def tournament(
     try:
         summary = run_tournament(config, out, options, resume=resume, retry_failed=retry_failed,
                                  progress=progress)
-    except (BotLoadError, ValueError, StoreError) as exc:
+    except (ValueError, StoreError) as exc:
         fail(str(exc))
     except KeyboardInterrupt:
         typer.echo(f"\ninterrupted: every finished match is stored in {out}; finish with "

@@ -65,7 +65,7 @@ class TournamentConfig:
     @property
     def labels(self) -> dict[str, str]:
         """Short names for tables: the class name of a path or module spec, unless two bots would share it."""
-        short = [bot.rsplit(":", 1)[-1] if ":" in bot else bot for bot in self.bots]
+        short = [_label(bot) for bot in self.bots]
         return {bot: label if short.count(label) == 1 else bot
                 for bot, label in zip(self.bots, short, strict=True)}
 
@@ -89,3 +89,12 @@ class TournamentConfig:
         mine, theirs = self.to_dict(), other.to_dict()
         return [f"{key}: {mine[key]!r} here, {theirs[key]!r} there"
                 for key in mine if mine[key] != theirs[key]]
+
+
+def _label(spec: str) -> str:
+    """'path/to/file.py:Class' and 'package.module:Class' -> 'Class'; 'path/to/file.py' -> 'file'."""
+    if ":" in spec:
+        return spec.rsplit(":", 1)[1]
+    if spec.endswith(".py"):
+        return spec.replace("\\", "/").rsplit("/", 1)[-1].removesuffix(".py")
+    return spec

@@ -82,9 +82,12 @@ def run_tournament(config: TournamentConfig | None, out: Path, options: RunOptio
     """
     options = options or RunOptions()
     progress = progress or NoProgress()
+    if config is not None:
+        check_bots(config)
     store = open_store(out, config, resume)
-    config = store.config
-    check_bots(config)
+    if config is None:
+        config = store.config
+        check_bots(config)
     backend = make_backend(options)
     with store.lock():
         store.repair()

@@ -228,7 +228,7 @@ def _rows(bots: tuple[str, ...], tallies: list[_BotTally], cells: tuple[PairingC
             firsts=int(totals["firsts"]), seconds=int(totals["seconds"]), thirds=int(totals["thirds"]),
             pairings=len(mine), faults=dict(sorted(tally.faults.items())),
             failed_matches=tally.failed_matches))
-    unranked.sort(key=lambda row: (-row["aps"], -row["rating"], row["bot"]))
+    unranked.sort(key=lambda row: (row["rounds"] == 0, -row["aps"], -row["rating"], row["bot"]))
     return tuple(BotRow(rank=rank, **row) for rank, row in enumerate(unranked, start=1))
 
 

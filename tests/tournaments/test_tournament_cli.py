@@ -1,0 +1,70 @@
+"""``tankarena tournament`` and ``tankarena report`` as people use them: one-line errors, rebuilt reports."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+from tournament_helpers import spec
+from typer.testing import CliRunner
+
+from tankarena.cli import app
+from tournaments.report import REPORT_MD, SUMMARY_CSV, SUMMARY_JSON
+
+runner = CliRunner()
+SMALL = ["--rounds", "2", "--rounds-per-match", "1", "--width", "400", "--height", "400", "--seed", "3",
+         "--turn-time-limit", "0"]
+
+
+def _run(*args: str) -> tuple[int, str]:
+    result = runner.invoke(app, list(args))
+    return result.exit_code, result.output
+
+
+@pytest.mark.parametrize(("args", "message"), [
+    (["tournament", "NoSuchBot", spec("Turret")], "NoSuchBot"),
+    (["tournament", spec("Spinner"), spec("Turret"), "--mode", "ladder"], "unknown mode 'ladder'"),
+    (["tournament", spec("Spinner"), spec("Turret"), "--backend", "gpu"], "unknown backend 'gpu'"),
+    (["tournament", spec("Spinner"), spec("Turret"), "--width", "50"], "width must be between"),
+    (["tournament", spec("Spinner")], "at least 2 bots"),
+    (["tournament", "--resume"], "--resume needs the --out"),
+    (["report", "/nonexistent/dir"], "holds no tournament"),
+])
+def test_mistakes_get_one_line_and_a_non_zero_exit(args: list[str], message: str, tmp_path: Path) -> None:
+    code, output = _run(*args, *(["--out", str(tmp_path / "out")] if args[0] == "tournament" and
+                                 "--resume" not in args else []))
+    assert code == 2
+    assert message in output
+    assert output.strip().startswith("error:") and len(output.strip().splitlines()) == 1
+
+
+def test_report_rebuilds_the_summary_from_the_match_lines(tmp_path: Path) -> None:
+    out = tmp_path / "t"
+    code, output = _run("tournament", spec("Spinner"), spec("Turret"), *SMALL, "--backend", "serial",
+                        "--out", str(out))
+    assert code == 0, output
+    assert "Spinner" in output and "APS" in output
+    original = (out / SUMMARY_JSON).read_text()
+    for name in (SUMMARY_JSON, SUMMARY_CSV, REPORT_MD):
+        (out / name).unlink()
+    code, output = _run("report", str(out))
+    assert code == 0, output
+    assert (out / SUMMARY_JSON).read_text() == original
+    assert "## Ranking" in (out / REPORT_MD).read_text()
+    assert (out / SUMMARY_CSV).read_text().startswith("rank,bot,aps,")
+
+
+def test_resume_keeps_the_stored_settings_and_refuses_changed_ones(tmp_path: Path) -> None:
+    out = tmp_path / "t"
+    assert _run("tournament", spec("Spinner"), spec("Turret"), *SMALL, "--backend", "serial",
+                "--out", str(out))[0] == 0
+    lines = (out / "matches.jsonl").read_text()
+    code, output = _run("tournament", "--resume", "--out", str(out), "--backend", "serial")
+    assert code == 0, output
+    assert (out / "matches.jsonl").read_text() == lines                 # complete: nothing played again
+    code, output = _run("tournament", "--resume", "--out", str(out), "--rounds", "5")
+    assert code == 2 and "rounds: 5 here, 2 there" in output
+    code, output = _run("tournament", spec("Spinner"), spec("Turret"), *SMALL, "--out", str(out))
+    assert code == 2 and "already holds a tournament" in output
+    assert json.loads((out / SUMMARY_JSON).read_text())["matches"]["played"] == 2

@@ -1,0 +1,42 @@
+"""A bot that raises, loops forever, allocates without bound, kills its worker or hangs in C is recorded with
+the reason, and the rest of the tournament completes."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from tournament_helpers import small_config, spec
+
+from tournaments import RunOptions, run_tournament
+from tournaments.store import ResultStore
+
+
+def test_broken_bots_are_recorded_and_the_rest_completes(tmp_path: Path) -> None:
+    config = small_config("Spinner", "Raiser", "Looper", "Hog", "Crasher", "Stuck", "Turret", mode="gauntlet",
+                          rounds=1)
+    options = RunOptions(backend="process", workers=2, memory_limit_mb=1024, match_timeout=4.0)
+    summary = run_tournament(config, tmp_path, options)
+
+    records = {r.bots[1].rsplit(":", 1)[1]: r for r in ResultStore.open(tmp_path).records()}
+    assert len(records) == 6 and summary.complete
+    raised = records["Raiser"]
+    assert raised.ok and raised.faults[0].reason == "exception"
+    assert "this bot is broken" in raised.faults[0].detail
+    assert records["Looper"].ok and records["Looper"].faults[0].reason == "hang"
+    assert records["Hog"].ok and "MemoryError" in records["Hog"].faults[0].detail
+    assert not records["Crasher"].ok and "worker died: killed by SIGKILL" in (records["Crasher"].error or "")
+    assert not records["Stuck"].ok and "timed out" in (records["Stuck"].error or "")
+    assert records["Turret"].ok and not records["Turret"].faults       # workers were replaced and went on
+    assert {f.match for f in summary.failures} == {records["Crasher"].match, records["Stuck"].match}
+    rows = {row.bot: row for row in summary.rows}
+    assert rows[spec("Looper")].faults == {"hang": 1}
+    assert rows[spec("Crasher")].failed_matches == 1 and rows[spec("Crasher")].rounds == 0
+    assert rows[spec("Spinner")].rounds == 4
+
+
+def test_the_serial_backend_records_a_raising_bot(tmp_path: Path) -> None:
+    summary = run_tournament(small_config("Raiser", "Turret", rounds=1), tmp_path,
+                             RunOptions(backend="serial"))
+    assert summary.complete and not summary.failures
+    assert summary.rows[0].bot == spec("Turret")
+    assert summary.rows[1].faults["exception"] >= 1

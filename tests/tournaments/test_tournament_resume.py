@@ -1,0 +1,53 @@
+"""Resume after a real kill: SIGKILL a running tournament, then --resume; nothing done twice, nothing lost."""
+
+from __future__ import annotations
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+from tournament_helpers import comparable, small_config, spec
+
+from tournaments import RunOptions, run_tournament
+from tournaments.report import SUMMARY_JSON
+from tournaments.store import MATCHES_FILE
+
+ROUNDS = 8
+
+
+def _command(out: Path, *extra: str) -> list[str]:
+    return [sys.executable, "-m", "tankarena", "tournament", spec("Spinner"), spec("Turret"), spec("Sniper"),
+            "--rounds", str(ROUNDS), "--rounds-per-match", "1", "--seed", "7", "--width", "400", "--height",
+            "400", "--turn-time-limit", "0", "--workers", "2", "--out", str(out), *extra]
+
+
+def _complete_lines(path: Path) -> list[bytes]:
+    return [line for line in path.read_bytes().splitlines(keepends=True) if line.endswith(b"\n")]
+
+
+def test_sigkill_then_resume_plays_only_the_missing_matches(tmp_path: Path) -> None:
+    out = tmp_path / "killed"
+    matches = out / MATCHES_FILE
+    running = subprocess.Popen(_command(out), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    deadline = time.monotonic() + 60
+    while time.monotonic() < deadline and (not matches.exists() or len(_complete_lines(matches)) < 4):
+        time.sleep(0.01)
+    os.kill(running.pid, signal.SIGKILL)
+    running.wait()
+    before = _complete_lines(matches)
+    assert 4 <= len(before) < 3 * ROUNDS, "the tournament must be killed while it runs"
+
+    resumed = subprocess.run(_command(out, "--resume"), capture_output=True, text=True, timeout=120)
+    assert resumed.returncode == 0, resumed.stderr
+
+    after = _complete_lines(matches)
+    assert after[:len(before)] == before                                  # nothing lost
+    indices = [json.loads(line)["match"] for line in after]
+    assert sorted(indices) == list(range(3 * ROUNDS))                     # nothing twice, nothing missing
+    clean = run_tournament(small_config("Spinner", "Turret", "Sniper", rounds=ROUNDS), tmp_path / "clean",
+                           RunOptions(backend="serial"))
+    assert comparable(json.loads((out / SUMMARY_JSON).read_text())) == comparable(clean.to_dict())

@@ -1,0 +1,86 @@
+"""Tiny bots for the tournament tests, loaded by path (``tests/tournaments/tournament_bots.py:Spinner``)."""
+
+from __future__ import annotations
+
+import os
+import signal
+
+from bots import AdvancedRobot, Robot
+
+
+class Spinner(AdvancedRobot):
+    """Circles and fires hard at whatever it sees."""
+
+    def run(self) -> None:
+        while True:
+            self.set_turn_right(10000)
+            self.set_max_velocity(5)
+            self.ahead(10000)
+
+    def on_scanned_robot(self, event: object) -> None:
+        self.fire(3)
+
+
+class Turret(Robot):
+    """Sits still, sweeps its gun and fires small bullets."""
+
+    def run(self) -> None:
+        while True:
+            self.turn_gun_right(20)
+
+    def on_scanned_robot(self, event: object) -> None:
+        self.fire(1)
+
+
+class Sniper(Robot):
+    """Sits still and fires medium bullets."""
+
+    def run(self) -> None:
+        while True:
+            self.turn_gun_right(30)
+
+    def on_scanned_robot(self, event: object) -> None:
+        self.fire(2)
+
+
+class Raiser(Robot):
+    """Raises after its first move."""
+
+    def run(self) -> None:
+        self.ahead(10)
+        raise RuntimeError("this bot is broken")
+
+
+class Looper(Robot):
+    """Loops forever in Python: the engine's watchdog stops it."""
+
+    def run(self) -> None:
+        self.ahead(10)
+        while True:
+            pass
+
+
+class Hog(Robot):
+    """Allocates 50 MB more every turn, without bound."""
+
+    def run(self) -> None:
+        hoard = []
+        while True:
+            hoard.append(bytearray(50_000_000))
+            self.turn_gun_right(10)
+
+
+class Crasher(Robot):
+    """Kills the process it runs in."""
+
+    def run(self) -> None:
+        self.ahead(10)
+        os.kill(os.getpid(), signal.SIGKILL)
+
+
+class Stuck(Robot):
+    """Hangs inside one long C call, where no signal handler can interrupt it."""
+
+    def run(self) -> None:
+        self.ahead(10)
+        sum(range(10**15))
