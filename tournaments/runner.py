@@ -45,7 +45,7 @@ def make_backend(options: RunOptions) -> Backend:
     if options.backend == "ray":
         from tournaments.backends.ray_cluster import RayBackend
 
-        return RayBackend(options.ray_address, options.workers)
+        return RayBackend(options.ray_address, options.workers, options.match_timeout)
     raise ValueError(f"unknown backend {options.backend!r}; choose serial, process or ray")
 
 
