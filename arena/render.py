@@ -333,6 +333,10 @@ class Viewer:
             raise ValueError(f"the speed must be a positive number of turns per second, not {tps}")
         pg = self.pg = _pygame()
         pg.display.init()
+        driver = pg.display.get_driver()
+        if driver in ("offscreen", "dummy") and os.environ.get("SDL_VIDEODRIVER") != driver:
+            pg.display.quit()
+            raise RuntimeError("no display to open a window on")
         if scale is None:
             info = pg.display.Info()
             fits = [0.9 * info.current_w / width, 0.85 * info.current_h / height] if info.current_w > 0 \
