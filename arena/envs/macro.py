@@ -156,16 +156,28 @@ def aim(x: float, y: float, enemy: EnemyTrack, power: float, time: int, width: f
     speed = rules.bullet_speed(max(power, rules.MIN_BULLET_POWER))
     px, py, heading = enemy.x, enemy.y, enemy.heading
     velocity, turn_rate = enemy.velocity, enemy.turn_rate
-    for _ in range(time - enemy.time):  # catch up from the scan to now
-        heading += turn_rate
-        px = min(max(px + velocity * math.sin(heading), _HALF), width - _HALF)
-        py = min(max(py + velocity * math.cos(heading), _HALF), height - _HALF)
+    low_x, high_x, low_y, high_y = _HALF, width - _HALF, _HALF, height - _HALF
+    sin, cos, hypot = math.sin, math.cos, math.hypot
+    catch_up = time - enemy.time  # turns from the scan to now, then the bullet's flight
     flight = 0
-    while flight < 200 and flight * speed < math.hypot(px - x, py - y):
-        flight += 1
+    while True:
+        if catch_up > 0:
+            catch_up -= 1
+        elif flight < 200 and flight * speed < hypot(px - x, py - y):
+            flight += 1
+        else:
+            break
         heading += turn_rate
-        px = min(max(px + velocity * math.sin(heading), _HALF), width - _HALF)
-        py = min(max(py + velocity * math.cos(heading), _HALF), height - _HALF)
+        px += velocity * sin(heading)
+        py += velocity * cos(heading)
+        if px < low_x:
+            px = low_x
+        elif px > high_x:
+            px = high_x
+        if py < low_y:
+            py = low_y
+        elif py > high_y:
+            py = high_y
     return bearing_to(x, y, px, py)
 
 

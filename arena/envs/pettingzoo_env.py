@@ -234,6 +234,7 @@ class ArenaAECEnv(ArenaRendering, AECEnv):
         self.agents: list[str] = []
         self._order: list[str] = []
         self._actions: dict[str, Any] = {}
+        self._observations: dict[str, Any] = {}
 
     def observation_space(self, agent: str) -> gymnasium.spaces.Space:
         """The observation space of ``agent`` (the same object every time)."""
@@ -245,7 +246,7 @@ class ArenaAECEnv(ArenaRendering, AECEnv):
 
     def reset(self, seed: int | None = None, options: dict[str, Any] | None = None) -> None:
         """Start the next round (a new battle when ``seed`` is given)."""
-        _, infos = self._parallel.reset(seed=seed, options=options)
+        self._observations, infos = self._parallel.reset(seed=seed, options=options)
         self.agents = list(self.possible_agents)
         self.rewards = dict.fromkeys(self.agents, 0.0)
         self._cumulative_rewards = dict.fromkeys(self.agents, 0.0)
@@ -260,8 +261,8 @@ class ArenaAECEnv(ArenaRendering, AECEnv):
             self.render()
 
     def observe(self, agent: str) -> Any:
-        """What ``agent`` knows now."""
-        return self.core.observe(agent)
+        """What ``agent`` knew at the end of the last cycle."""
+        return self._observations[agent]
 
     def step(self, action: Any) -> None:
         """Record the selected agent's action; after the cycle's last live agent, play the cycle."""
@@ -278,6 +279,7 @@ class ArenaAECEnv(ArenaRendering, AECEnv):
             return
         observations, rewards, terminations, truncations, infos = self._parallel.step(self._actions)
         self._actions = {}
+        self._observations.update(observations)
         for a in rewards:
             self.rewards[a] = rewards[a]
             self.terminations[a] = terminations[a]
