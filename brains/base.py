@@ -131,6 +131,12 @@ class Brain(Protocol):
     """Number of discrete actions."""
     epsilon: float
     """Exploration rate used by ``act(..., explore=True)``; training loops set it from their schedule."""
+    rng: np.random.Generator
+    """The brain's own random generator (exploration, replay sampling); training loops reseed it."""
+    rounds_trained: int
+    """Rounds of online training behind the brain (kept in its file, for resuming)."""
+    training: dict
+    """How it was trained (opponent, seed, ``PilotSettings.to_dict()``), kept in its file."""
 
     def act(self, state: np.ndarray, explore: bool = False) -> int:
         """The action for a raw state: greedy, or epsilon-greedy when ``explore``."""

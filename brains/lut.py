@@ -58,6 +58,8 @@ class LookupTableBrain:
         self.epsilon = 0.0
         self.rounds_trained = 0
         """Rounds of training behind this table (kept in the file, for ``--resume`` and reports)."""
+        self.training: dict = {}
+        """How it was trained (opponent, seed, the pilot's settings), kept in the file."""
 
     # --- playing and learning ------------------------------------------------------------------------------
     def q_values(self, state: np.ndarray) -> np.ndarray:
@@ -102,7 +104,7 @@ class LookupTableBrain:
         path.parent.mkdir(parents=True, exist_ok=True)
         meta = {"format": FORMAT, "kind": self.kind, "layout": self.layout.to_dict(),
                 "settings": asdict(self.settings), "n_actions": self.n_actions,
-                "rounds_trained": self.rounds_trained, "epsilon": self.epsilon}
+                "rounds_trained": self.rounds_trained, "training": self.training, "epsilon": self.epsilon}
         tmp = path.with_name(path.name + ".tmp.npz")
         np.savez_compressed(tmp, q=self.q, visits=self.visits, meta=np.array(json.dumps(meta)))
         tmp.replace(path)
@@ -142,5 +144,6 @@ class LookupTableBrain:
         brain.q = arrays["q"].astype(np.float64)
         brain.visits = arrays["visits"].astype(np.int64)
         brain.rounds_trained = int(meta.get("rounds_trained", 0))
+        brain.training = dict(meta.get("training", {}))
         brain.epsilon = float(meta.get("epsilon", 0.0))
         return brain

@@ -18,7 +18,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from dataclasses import dataclass, field, replace
+from dataclasses import asdict, dataclass, field, replace
 from typing import ClassVar
 
 import numpy as np
@@ -59,6 +59,17 @@ class PilotSettings:
             raise ValueError(f"an action is held for at least one turn, not {self.turns_per_action}")
         if self.rewards.score != 0:
             raise ValueError("the pilot pays event rewards only; set RewardWeights(score=0.0, ...)")
+
+    def to_dict(self) -> dict:
+        """A JSON-able form, saved with every trained brain so that it plays as it was trained."""
+        return {"turns_per_action": self.turns_per_action, "rewards": asdict(self.rewards),
+                "fire": asdict(self.fire)}
+
+    @classmethod
+    def from_dict(cls, data: dict) -> PilotSettings:
+        """The settings :meth:`to_dict` described."""
+        return cls(int(data["turns_per_action"]), RewardWeights(**data["rewards"]),
+                   macro.FireRule(**data["fire"]))
 
 
 @dataclass(slots=True)

@@ -1,0 +1,331 @@
+"""The network learner: an MLP Q-function in PyTorch.
+
+By default it is the study's: one hidden layer, the bipolar sigmoid, SGD with momentum, one update per
+transition. The study's own ideas for doing better are options: deeper nets, other activations, Adam,
+experience replay, a target network, one output per action or one net per action.
+
+Importing this module imports torch; ``import brains`` does not. Models are saved with ``torch.save`` as a
+dict of tensors and plain values and loaded with ``weights_only=True``: loading never unpickles objects.
+"""
+
+from __future__ import annotations
+
+import copy
+import json
+import pickle
+import zipfile
+from dataclasses import asdict, dataclass
+from pathlib import Path
+from typing import Literal
+
+import numpy as np
+import torch
+from torch import nn
+
+from brains.base import BrainFileError, StateLayout, Transition, check_layout
+
+FORMAT = "tankarena-nn-1"
+"""The format tag written into every model file."""
+
+Activation = Literal["bipolar-sigmoid", "tanh", "sigmoid", "relu"]
+Head = Literal["action-input", "action-outputs", "net-per-action"]
+
+
+@dataclass(frozen=True, slots=True)
+class NetSettings:
+    """Shape and training rule of the Q-network."""
+
+    hidden: tuple[int, ...] = (19,)
+    """Units per hidden layer; the study used one layer of 19 (pretraining's cross-validation picks it)."""
+    activation: Activation = "bipolar-sigmoid"
+    """Hidden-layer activation; the bipolar sigmoid is 2 / (1 + e^-x) - 1 (tanh(x / 2))."""
+    head: Head = "action-input"
+    """``action-input``: state and action in, one value out (the study's); ``action-outputs``: state in, one
+    value per action out; ``net-per-action``: a separate net per action."""
+    action_encoding: Literal["scalar", "one-hot"] = "scalar"
+    """How ``action-input`` feeds the action: the study's number 1..4, or one input per action."""
+    optimizer: Literal["sgd", "adam"] = "sgd"
+    """SGD with momentum (the study's) or Adam."""
+    learning_rate: float = 0.01
+    """Step size of every update."""
+    momentum: float = 0.9
+    """SGD momentum (ignored by Adam)."""
+    discount: float = 0.9
+    """Discount gamma per decision."""
+    replay_size: int = 0
+    """Transitions kept for experience replay; 0 learns from each transition once, as it comes (the study)."""
+    batch_size: int = 32
+    """Transitions per update with replay (the newest one always included)."""
+    target_sync: int = 0
+    """Copy the network to a target network every this many updates; 0 bootstraps from the network itself."""
+    quantised_inputs: bool = False
+    """Feed the centres of the table's bins instead of the continuous state (to mimic the table exactly)."""
+
+    def __post_init__(self) -> None:
+        if not self.hidden or any(h < 1 for h in self.hidden):
+            raise ValueError(f"hidden layers need at least one unit each, not {self.hidden}")
+        choices = {"activation": ("bipolar-sigmoid", "tanh", "sigmoid", "relu"),
+                   "head": ("action-input", "action-outputs", "net-per-action"),
+                   "action_encoding": ("scalar", "one-hot"), "optimizer": ("sgd", "adam")}
+        for name, allowed in choices.items():
+            if getattr(self, name) not in allowed:
+                raise ValueError(f"{name} must be one of {', '.join(allowed)}, not {getattr(self, name)!r}")
+        if not self.learning_rate > 0:
+            raise ValueError(f"the learning rate must be positive, not {self.learning_rate}")
+        if self.replay_size < 0 or self.target_sync < 0 or self.batch_size < 1:
+            raise ValueError("replay_size and target_sync must be >= 0 and batch_size >= 1")
+
+
+class BipolarSigmoid(nn.Module):
+    """2 / (1 + e^-x) - 1: the study's activation, a sigmoid stretched to (-1, 1)."""
+
+    def forward(self, x: torch.Tensor) -> torch.Tensor:
+        return 2.0 * torch.sigmoid(x) - 1.0
+
+
+ACTIVATIONS: dict[str, type[nn.Module]] = {"bipolar-sigmoid": BipolarSigmoid, "tanh": nn.Tanh,
+                                           "sigmoid": nn.Sigmoid, "relu": nn.ReLU}
+"""The hidden-layer activations by name."""
+
+
+def mlp(inputs: int, hidden: tuple[int, ...], outputs: int, activation: str) -> nn.Sequential:
+    """Linear layers with ``activation`` after every hidden one and a linear output."""
+    layers: list[nn.Module] = []
+    width = inputs
+    for units in hidden:
+        layers += [nn.Linear(width, units), ACTIVATIONS[activation]()]
+        width = units
+    layers.append(nn.Linear(width, outputs))
+    return nn.Sequential(*layers)
+
+
+class QNetwork(nn.Module):
+    """Q(s, .) for a batch of encoded states, whatever the head: ``forward`` gives ``(batch, n_actions)``."""
+
+    def __init__(self, state_inputs: int, n_actions: int, settings: NetSettings) -> None:
+        super().__init__()
+        self.n_actions = n_actions
+        self.head = settings.head
+        self.one_hot = settings.action_encoding == "one-hot"
+        if settings.head == "action-input":
+            action_inputs = n_actions if self.one_hot else 1
+            self.nets = nn.ModuleList([mlp(state_inputs + action_inputs, settings.hidden, 1,
+                                           settings.activation)])
+            codes = torch.eye(n_actions) if self.one_hot else torch.arange(1, n_actions + 1.0).unsqueeze(1)
+            self.register_buffer("action_codes", codes)
+        elif settings.head == "action-outputs":
+            self.nets = nn.ModuleList([mlp(state_inputs, settings.hidden, n_actions, settings.activation)])
+        else:
+            self.nets = nn.ModuleList([mlp(state_inputs, settings.hidden, 1, settings.activation)
+                                       for _ in range(n_actions)])
+
+    def forward(self, states: torch.Tensor) -> torch.Tensor:
+        if self.head == "action-input":
+            batch = states.shape[0]
+            codes = self.action_codes.repeat(batch, 1)
+            inputs = torch.cat([states.repeat_interleave(self.n_actions, dim=0), codes], dim=1)
+            return self.nets[0](inputs).view(batch, self.n_actions)
+        if self.head == "action-outputs":
+            return self.nets[0](states)
+        return torch.cat([net(states) for net in self.nets], dim=1)
+
+
+def init_weights(net: nn.Module, generator: torch.Generator) -> None:
+    """PyTorch's default ``Linear`` initialisation, U(-1/sqrt(fan_in), 1/sqrt(fan_in)), from ``generator``."""
+    for layer in net.modules():
+        if isinstance(layer, nn.Linear):
+            bound = 1.0 / layer.in_features ** 0.5
+            nn.init.uniform_(layer.weight, -bound, bound, generator=generator)
+            nn.init.uniform_(layer.bias, -bound, bound, generator=generator)
+
+
+class ReplayBuffer:
+    """A ring buffer of transitions (encoded states), sampled uniformly."""
+
+    def __init__(self, capacity: int, state_inputs: int) -> None:
+        self.states = np.zeros((capacity, state_inputs), dtype=np.float32)
+        self.next_states = np.zeros((capacity, state_inputs), dtype=np.float32)
+        self.actions = np.zeros(capacity, dtype=np.int64)
+        self.rewards = np.zeros(capacity, dtype=np.float32)
+        self.dones = np.zeros(capacity, dtype=np.float32)
+        self.size = 0
+        self.position = 0
+
+    def add(self, state: np.ndarray, action: int, reward: float, next_state: np.ndarray, done: bool) -> int:
+        """Store one transition; returns its slot."""
+        slot = self.position
+        self.states[slot], self.actions[slot], self.rewards[slot] = state, action, reward
+        self.next_states[slot], self.dones[slot] = next_state, float(done)
+        self.position = (slot + 1) % len(self.actions)
+        self.size = min(self.size + 1, len(self.actions))
+        return slot
+
+    def sample(self, rng: np.random.Generator, count: int, newest: int) -> np.ndarray:
+        """Slots of a uniform sample of ``count - 1`` transitions plus the ``newest`` one."""
+        return np.append(rng.integers(self.size, size=min(count, self.size) - 1), newest)
+
+
+class QNetworkBrain:
+    """Q-learning with an MLP over the scaled state (the study's non-quantised inputs)."""
+
+    kind = "nn"
+
+    def __init__(self, layout: StateLayout, n_actions: int, settings: NetSettings | None = None,
+                 seed: int = 0, rng: np.random.Generator | None = None) -> None:
+        self.layout = layout
+        self.n_actions = n_actions
+        self.settings = settings or NetSettings()
+        self.rng = rng if rng is not None else np.random.default_rng(seed)
+        self.net = QNetwork(len(layout.features), n_actions, self.settings)
+        init_weights(self.net, torch.Generator().manual_seed(seed))
+        self.target = copy.deepcopy(self.net) if self.settings.target_sync else None
+        self.optimizer = self._make_optimizer()
+        self.replay = (ReplayBuffer(self.settings.replay_size, len(layout.features))
+                       if self.settings.replay_size else None)
+        self.epsilon = 0.0
+        self.rounds_trained = 0
+        """Rounds of online training behind this model."""
+        self.training: dict = {}
+        """How it was trained (opponent, seed, the pilot's settings), kept in the file."""
+        self.updates = 0
+        """Gradient steps taken online."""
+        self.pretraining: dict = {}
+        """What pretraining reported (cross-validation table, chosen setting), kept in the file."""
+        self._centres = layout.centres()
+
+    def _make_optimizer(self) -> torch.optim.Optimizer:
+        s = self.settings
+        if s.optimizer == "adam":
+            return torch.optim.Adam(self.net.parameters(), lr=s.learning_rate)
+        return torch.optim.SGD(self.net.parameters(), lr=s.learning_rate, momentum=s.momentum)
+
+    # --- inputs --------------------------------------------------------------------------------------------
+    def encode(self, states: np.ndarray) -> np.ndarray:
+        """Raw states (``(n, features)`` or one state) to the network's inputs, float32 ``(n, features)``."""
+        states = np.atleast_2d(np.asarray(states, dtype=np.float64))
+        if self.settings.quantised_inputs:
+            states = self._centres[[self.layout.index(s) for s in states]]
+        return self.layout.scaled(states).astype(np.float32)
+
+    # --- playing and learning ------------------------------------------------------------------------------
+    def q_values(self, state: np.ndarray) -> np.ndarray:
+        """The network's action values for one raw state."""
+        with torch.no_grad():
+            return self.net(torch.from_numpy(self.encode(state)))[0].numpy().astype(np.float64)
+
+    def act(self, state: np.ndarray, explore: bool = False) -> int:
+        """Greedy action, or epsilon-greedy when ``explore``."""
+        if explore and self.rng.random() < self.epsilon:
+            return int(self.rng.integers(self.n_actions))
+        return int(np.argmax(self.q_values(state)))
+
+    def learn(self, transition: Transition) -> float:
+        """One Q-learning gradient step (on a replay batch if enabled); the TD error of ``transition``."""
+        s = self.settings
+        state, next_state = self.encode(transition.state)[0], self.encode(transition.next_state)[0]
+        if self.replay is not None:
+            newest = self.replay.add(state, transition.action, transition.reward, next_state, transition.done)
+            slots = self.replay.sample(self.rng, s.batch_size, newest)
+            states, next_states = self.replay.states[slots], self.replay.next_states[slots]
+            actions, rewards = self.replay.actions[slots], self.replay.rewards[slots]
+            dones = self.replay.dones[slots]
+        else:
+            states, next_states = state[None], next_state[None]
+            actions = np.array([transition.action])
+            rewards = np.array([transition.reward], dtype=np.float32)
+            dones = np.array([float(transition.done)], dtype=np.float32)
+        bootstrap = self.target if self.target is not None else self.net
+        with torch.no_grad():
+            next_values = bootstrap(torch.from_numpy(next_states)).max(dim=1).values
+            targets = torch.from_numpy(rewards) + s.discount * (1.0 - torch.from_numpy(dones)) * next_values
+        chosen = torch.from_numpy(actions).unsqueeze(1)
+        values = self.net(torch.from_numpy(states)).gather(1, chosen).squeeze(1)
+        error = float(targets[-1] - values[-1].detach())
+        loss = 0.5 * ((targets - values) ** 2).mean()
+        self.optimizer.zero_grad()
+        loss.backward()
+        self.optimizer.step()
+        self.updates += 1
+        if self.target is not None and self.updates % s.target_sync == 0:
+            self.target.load_state_dict(self.net.state_dict())
+        return error
+
+    def fit_batch(self, states: np.ndarray, targets: np.ndarray, mask: np.ndarray) -> float:
+        """One regression step towards ``targets`` ``(n, n_actions)`` where ``mask`` is set; the loss."""
+        values = self.net(torch.from_numpy(self.encode(states)))
+        weights = torch.from_numpy(mask.astype(np.float32))
+        errors = values - torch.from_numpy(targets.astype(np.float32))
+        loss = 0.5 * (weights * errors**2).sum() / weights.sum()
+        self.optimizer.zero_grad()
+        loss.backward()
+        self.optimizer.step()
+        return float(loss)
+
+    def sync_target(self) -> None:
+        """Make the target network (if any) equal to the network, e.g. after pretraining."""
+        if self.target is not None:
+            self.target.load_state_dict(self.net.state_dict())
+
+    # --- files ---------------------------------------------------------------------------------------------
+    def save(self, path: Path) -> None:
+        """Write the model with ``torch.save`` (tensors and plain values only; atomically)."""
+        path = Path(path)
+        path.parent.mkdir(parents=True, exist_ok=True)
+        meta = {"format": FORMAT, "kind": self.kind, "layout": self.layout.to_dict(),
+                "settings": _settings_to_dict(self.settings), "n_actions": self.n_actions,
+                "rounds_trained": self.rounds_trained, "training": self.training, "updates": self.updates,
+                "epsilon": self.epsilon, "pretraining": self.pretraining}
+        tmp = path.with_name(path.name + ".tmp")
+        torch.save({"meta": json.dumps(meta), "state_dict": self.net.state_dict()}, tmp)
+        tmp.replace(path)
+
+    @classmethod
+    def load(cls, path: Path, layout: StateLayout | None = None, rng: np.random.Generator | None = None
+             ) -> QNetworkBrain:
+        """Read a model saved by :meth:`save` (``weights_only=True``); refuse one made for another layout."""
+        path = Path(path)
+        if not path.is_file():
+            raise BrainFileError(f"no model file at {path}")
+        try:
+            data = torch.load(path, map_location="cpu", weights_only=True)
+        except (pickle.UnpicklingError, RuntimeError, EOFError, zipfile.BadZipFile, ValueError) as exc:
+            first = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
+            raise BrainFileError(f"{path} is not a tankarena model (.pt) that loads safely: {first}"
+                                 ) from None
+        if not isinstance(data, dict) or "meta" not in data or "state_dict" not in data:
+            raise BrainFileError(f"{path} is a torch file but not a tankarena model (no meta and state_dict)")
+        try:
+            meta = json.loads(data["meta"])
+            found = StateLayout.from_dict(meta["layout"])
+            settings = _settings_from_dict(meta["settings"])
+            n_actions = int(meta["n_actions"])
+        except (ValueError, KeyError, TypeError) as exc:
+            raise BrainFileError(f"{path} has an unreadable model description: {exc}") from None
+        if meta.get("format") != FORMAT:
+            raise BrainFileError(f"{path} has model format {meta.get('format')!r}; this version reads "
+                                 f"{FORMAT!r}")
+        if layout is not None:
+            check_layout(layout, found, path)
+        brain = cls(found, n_actions, settings, rng=rng)
+        try:
+            brain.net.load_state_dict(data["state_dict"])
+        except RuntimeError as exc:
+            raise BrainFileError(f"{path}: the weights do not fit the network its settings describe: "
+                                 f"{str(exc).splitlines()[0]}") from None
+        brain.sync_target()
+        brain.rounds_trained = int(meta.get("rounds_trained", 0))
+        brain.training = dict(meta.get("training", {}))
+        brain.updates = int(meta.get("updates", 0))
+        brain.epsilon = float(meta.get("epsilon", 0.0))
+        brain.pretraining = dict(meta.get("pretraining", {}))
+        return brain
+
+
+def _settings_to_dict(settings: NetSettings) -> dict:
+    data = asdict(settings)
+    data["hidden"] = list(settings.hidden)
+    return data
+
+
+def _settings_from_dict(data: dict) -> NetSettings:
+    return NetSettings(**{**data, "hidden": tuple(int(h) for h in data["hidden"])})
