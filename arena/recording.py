@@ -28,9 +28,11 @@ that axis. Replaying a recording therefore gives back the battle's snapshots exa
 
 from __future__ import annotations
 
+import functools
 import io
 import json
 import math
+import operator
 import os
 import zipfile
 import zlib
@@ -47,7 +49,7 @@ if TYPE_CHECKING:
     from arena import robocode_xml
     from arena.battle import Battle, BattleResults
 
-__all__ = ["FORMAT", "VERSION", "DeathClock", "Recorder", "Recording", "RecordingError", "open_recording"]
+__all__ = ["FORMAT", "VERSION", "Recorder", "Recording", "RecordingError", "open_recording"]
 
 FORMAT = "tankarena-recording"
 """The ``format`` value of a recording's header."""
@@ -72,32 +74,19 @@ _ARRAYS: dict[str, tuple[str, Callable[[int], tuple[int, ...]]]] = {
     "bullets": ("float64", lambda n: (4,)),
 }
 _PACKED = ("robots", "bullets")
+_robot_values = operator.attrgetter(*ROBOT_FIELDS)
+_robot_colors = operator.attrgetter(*COLOR_FIELDS)
+
+
+@functools.lru_cache(maxsize=256)
+def _color_values(colors: tuple[tuple[int, int, int] | None, ...]) -> tuple[int, ...]:
+    """A robot's five colours as 15 numbers, -1 for Robocode's default (cached: colours rarely change)."""
+    return tuple(v for c in colors for v in (c if c is not None else (-1, -1, -1)))
 _ColorRow = tuple[tuple[int, int, int] | None, ...]
 
 
 class RecordingError(ValueError):
     """Not a readable recording: truncated, corrupt, of another format or of an unknown version."""
-
-
-class DeathClock:
-    """The turn each robot died in the current round, followed from a stream of snapshots."""
-
-    def __init__(self) -> None:
-        self.round = -1
-        self.deaths: dict[int, int] = {}
-        self._alive: tuple[bool, ...] = ()
-
-    def update(self, snapshot: TurnSnapshot) -> dict[int, int]:
-        """Take in the next snapshot; returns this round's deaths so far (robot index -> turn)."""
-        if snapshot.round != self.round:
-            self.round, self.deaths, self._alive = snapshot.round, {}, ()
-        alive = tuple(r.alive for r in snapshot.robots)
-        for index, now in enumerate(alive):
-            was = self._alive[index] if index < len(self._alive) else True
-            if was and not now and index not in self.deaths:
-                self.deaths[index] = snapshot.time
-        self._alive = alive
-        return self.deaths
 
 
 @dataclass(frozen=True, eq=False)
@@ -281,37 +270,43 @@ class _Packer:
         self.names: tuple[str, ...] | None = None
         self._chunks: list[dict[str, np.ndarray]] = []
         self._pending: list[TurnSnapshot] = []
-        self._clock = DeathClock()
         self._events: list[tuple[int, int, int, int]] = []
+        self._last_alive: tuple[int, np.ndarray] = (-1, np.ones(0, bool))
 
     def add(self, snapshot: TurnSnapshot) -> None:
         if self.names is None:
             self.names = tuple(r.name for r in snapshot.robots)
         if self._pending and self._pending[-1].round != snapshot.round:
             self._flush()
-        known = set(self._clock.deaths) if self._clock.round == snapshot.round else set()
-        for robot, turn in self._clock.update(snapshot).items():
-            if robot not in known:
-                self._events.append((snapshot.round, turn, _DEATH, robot))
         self._pending.append(snapshot)
 
     def _flush(self) -> None:
         snaps, self._pending = self._pending, []
         if not snaps:
             return
-        robots = np.array([[[r.x, r.y, r.heading, r.gun_heading, r.radar_heading, r.velocity, r.energy,
-                             r.gun_heat, r.alive, r.scan_start, r.scan_sweep] for r in s.robots]
-                           for s in snaps], dtype=np.float64)
-        colors = np.array([[[(-1, -1, -1) if c is None else c for c in
-                             (r.body_color, r.gun_color, r.radar_color, r.bullet_color, r.scan_color)]
-                            for r in s.robots] for s in snaps], dtype=np.int16)
+        n = len(snaps[0].robots)
+        robots = np.array([v for s in snaps for r in s.robots for v in _robot_values(r)],
+                          dtype=np.float64).reshape(len(snaps), n, len(ROBOT_FIELDS))
+        colors = np.array([v for s in snaps for r in s.robots for v in _color_values(_robot_colors(r))],
+                          dtype=np.int16).reshape(len(snaps), n, len(COLOR_FIELDS), 3)
         flat = [b for s in snaps for b in s.bullets]
         bullets = np.array([(b.x, b.y, b.heading, b.power) for b in flat], dtype=np.float64).reshape(-1, 4)
         codes = np.array([(b.owner, _STATE_CODE[b.state], b.frame, -1 if b.victim is None else b.victim)
                           for b in flat], dtype=np.int32).reshape(-1, 4)
+        times = np.array([s.time for s in snaps], dtype=np.int32)
+        round_num = snaps[0].round
+        alive = robots[:, :, ROBOT_FIELDS.index("alive")] != 0
+        before = self._last_alive[1] if self._last_alive[0] == round_num else np.ones(alive.shape[1], bool)
+        was_alive = np.vstack([before[None, :], alive[:-1]])
+        dead = {robot for r, _, _, robot in self._events if r == round_num}
+        for frame, robot in zip(*np.nonzero(was_alive & ~alive), strict=True):
+            if robot not in dead:  # a robot dies once a round
+                dead.add(robot)
+                self._events.append((round_num, int(times[frame]), _DEATH, int(robot)))
+        self._last_alive = (round_num, alive[-1])
         self._chunks.append({
             "rounds": np.full(len(snaps), snaps[0].round, dtype=np.int32),
-            "times": np.array([s.time for s in snaps], dtype=np.int32),
+            "times": times,
             "robots": robots, "colors": colors, "bullets": bullets, "bullet_codes": codes,
             "counts": np.array([len(s.bullets) for s in snaps], dtype=np.int64)})
 

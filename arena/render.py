@@ -15,7 +15,6 @@ from typing import TYPE_CHECKING, Any, Protocol
 
 import numpy as np
 
-from arena.recording import DeathClock
 from arena.snapshot import BulletSnapshot, RobotSnapshot, TurnSnapshot
 
 if TYPE_CHECKING:
@@ -277,6 +276,27 @@ def draw_battle(backend: DrawBackend, snapshot: TurnSnapshot, deaths: Mapping[in
     for robot in robots:
         if robot.alive:
             draw_labels(backend, robot)
+
+
+class DeathClock:
+    """The turn each robot died in the current round, followed from a stream of snapshots."""
+
+    def __init__(self) -> None:
+        self.round = -1
+        self.deaths: dict[int, int] = {}
+        self._alive: tuple[bool, ...] = ()
+
+    def update(self, snapshot: TurnSnapshot) -> dict[int, int]:
+        """Take in the next snapshot; returns this round's deaths so far (robot index -> turn)."""
+        if snapshot.round != self.round:
+            self.round, self.deaths, self._alive = snapshot.round, {}, ()
+        alive = tuple(r.alive for r in snapshot.robots)
+        for index, now in enumerate(alive):
+            was = self._alive[index] if index < len(self._alive) else True
+            if was and not now and index not in self.deaths:
+                self.deaths[index] = snapshot.time
+        self._alive = alive
+        return self.deaths
 
 
 class Renderer:

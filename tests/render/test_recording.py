@@ -130,3 +130,19 @@ def test_packed_floats_survive_special_values(tmp_path: Path, duel: Duel) -> Non
     changed.save(path)
     back = Recording.load(path).robots
     assert back.tobytes() == odd.tobytes()
+
+
+def test_a_recording_taken_mid_battle_is_the_battle_so_far(duel: Duel) -> None:
+    from types import SimpleNamespace
+
+    from arena.recording import Recorder
+
+    final = Recording.load(duel.path)
+    recorder = Recorder(SimpleNamespace(settings=final.settings, seed=final.seed))  # type: ignore[arg-type]
+    for i, snapshot in enumerate(duel.snapshots):
+        recorder(snapshot)
+        if i % 97 == 0:
+            assert recorder.recording().num_frames == i + 1
+    so_far = recorder.recording()
+    assert list(so_far.snapshots()) == duel.snapshots
+    assert so_far.deaths(0) == final.deaths(0) and so_far.deaths(1) == final.deaths(1)
