@@ -84,8 +84,9 @@ def describe(recording: Recording, file: Path) -> str:
              f"rounds: {_round_list(recording.round_numbers)} of {settings.num_rounds}, "
              f"{recording.num_frames} recorded turns"]
     for row in (recording.results or {}).get("robots", []):
+        won = row.get("firsts", 0)
         lines.append(f"  {row.get('rank', '?')}. {row.get('name')}: {row.get('total_score', 0):.0f} points, "
-                     f"{row.get('firsts', 0)} rounds won")
+                     f"won {won} round{'' if won == 1 else 's'}")
     return "\n".join(lines)
 
 
