@@ -799,11 +799,11 @@ class Battle:
     def _disable(self, robot: _RobotPeer, detail: str) -> None:
         """An exception in bot code: energy drained to 0, the bot's code stops, the battle goes on."""
         self.faults.append(BotFault(self.round_num, self.time, robot.name, "exception", detail))
+        robot.controller.failure = None
         if robot.alive:
             self._set_energy(robot, 0.0, reset_inactivity=True)
             robot.energy_drained = True
         self._stop_robot(robot)
-        robot.controller.failure = None
 
     def _punish(self, robot: _RobotPeer, reason: str, detail: str) -> None:
         """A hung bot or one that skipped too many turns: halted, dead, and no score this round."""
@@ -811,8 +811,8 @@ class Battle:
         robot.alive = False
         robot.state = "dead"
         robot.stats.set_inactive()
-        self._stop_robot(robot)
         robot.controller.failure = None
+        self._stop_robot(robot)
 
     def _stop_robot(self, robot: _RobotPeer) -> None:
         if robot.finished:

@@ -16,12 +16,12 @@ BotSpec = str | type[Robot] | Controller
 
 def make_controllers(bots: Sequence[BotSpec], seed: int | None = None) -> list[Controller]:
     """One controller per bot; each bot's own random generator is derived from ``seed``."""
-    from bots.loader import load_bot_class
-
     entropy = np.random.SeedSequence(seed).entropy
     controllers: list[Controller] = []
     for spec in bots:
         if isinstance(spec, str):
+            from bots.loader import load_bot_class
+
             controllers.append(BotController(load_bot_class(spec), entropy=entropy))
         elif isinstance(spec, type) and issubclass(spec, Robot):
             controllers.append(BotController(spec, entropy=entropy))

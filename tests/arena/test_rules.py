@@ -1,0 +1,104 @@
+"""The rules module against the numbers of the specification (docs/robocode-rules.md)."""
+
+import math
+
+import numpy as np
+import pytest
+
+from arena import rules
+
+
+def velocity_profile(distance: float, velocity: float = 0.0, max_velocity: float = 8.0) -> list[float]:
+    out = []
+    while len(out) < 100:
+        velocity = rules.new_velocity(velocity, distance, max_velocity)
+        if velocity == 0 and distance == 0:
+            break
+        distance -= velocity
+        out.append(velocity)
+    return out
+
+
+def test_ahead_100_ends_exactly_on_100_in_18_turns():
+    profile = velocity_profile(100.0)
+    assert profile == [1, 2, 3, 4, 5, 6, 7, 8, 8, 8, 8, 8, 8, 8, 7, 5, 3, 1]
+    assert sum(profile) == 100
+
+
+def test_ahead_10_profile():
+    assert velocity_profile(10.0) == [1, 2, 3, 3, 1]
+
+
+def test_reversing_from_full_speed_brakes_at_2_then_accelerates_at_1():
+    velocity, seen = 8.0, []
+    for _ in range(6):
+        velocity = rules.new_velocity(velocity, -math.inf)
+        seen.append(velocity)
+    assert seen == [6, 4, 2, 0, -1, -2]
+
+
+def test_reversing_through_zero_splits_the_turn():
+    assert rules.new_velocity(1.0, -math.inf) == -0.5
+
+
+def test_max_velocity_below_speed_brakes_gradually():
+    assert rules.new_velocity(8.0, math.inf, 5.0) == 6.0
+
+
+@pytest.mark.parametrize(("speed", "distance"), [(1, 0), (2, 0), (3, 1), (4, 2), (5, 4), (6, 6), (7, 9), (8, 12)])
+def test_stopping_distance(speed, distance):
+    assert rules.stopping_distance(speed) == distance
+
+
+def test_turn_rates():
+    assert math.degrees(rules.turn_rate(0.0)) == pytest.approx(10.0)
+    assert math.degrees(rules.turn_rate(5.0)) == pytest.approx(6.25)
+    assert math.degrees(rules.turn_rate(-8.0)) == pytest.approx(4.0)
+    assert rules.turn_rate_degrees(5.0) == 6.25
+    assert math.degrees(rules.GUN_TURN_RATE) == pytest.approx(20)
+    assert math.degrees(rules.RADAR_TURN_RATE) == pytest.approx(45)
+
+
+@pytest.mark.parametrize(("power", "damage", "speed", "heat"),
+                         [(0.1, 0.4, 19.7, 1.02), (1.0, 4.0, 17.0, 1.2), (2.0, 10.0, 14.0, 1.4), (3.0, 16.0, 11.0, 1.6)])
+def test_bullet_numbers(power, damage, speed, heat):
+    assert rules.bullet_damage(power) == pytest.approx(damage)
+    assert rules.bullet_speed(power) == pytest.approx(speed)
+    assert rules.gun_heat(power) == pytest.approx(heat)
+    assert rules.bullet_hit_bonus(power) == pytest.approx(3 * power)
+
+
+def test_formulas_work_on_numpy_arrays():
+    powers = np.array([0.1, 1.0, 3.0])
+    np.testing.assert_allclose(rules.bullet_damage(powers), [0.4, 4.0, 16.0])
+    np.testing.assert_allclose(rules.wall_hit_damage(np.array([2.0, 5.0, -8.0])), [0.0, 1.5, 3.0])
+    np.testing.assert_allclose(rules.turn_rate_degrees(np.array([0.0, 8.0])), [10.0, 4.0])
+    np.testing.assert_allclose(rules.normal_relative_angle(np.array([3 * math.pi / 2])), [-math.pi / 2])
+
+
+def test_wall_damage():
+    assert rules.wall_hit_damage(8.0) == 3.0
+    assert rules.wall_hit_damage(2.0) == 0.0
+    assert rules.wall_hit_damage(5.0) == 1.5
+
+
+def test_clamped_power():
+    assert rules.clamp_bullet_power(5.0, 100.0) == 3.0
+    assert rules.clamp_bullet_power(0.01, 100.0) == pytest.approx(0.1)
+    assert rules.clamp_bullet_power(3.0, 0.05) == pytest.approx(0.05)
+
+
+def test_angle_normalisation():
+    assert rules.normal_relative_angle(math.pi) == -math.pi
+    assert rules.normal_absolute_angle(-0.1) == pytest.approx(2 * math.pi - 0.1)
+    assert rules.normal_relative_angle_degrees(190.0) == -170.0
+    assert rules.normal_absolute_angle_degrees(-90.0) == 270.0
+    assert rules.normal_near_absolute_angle(math.pi / 2 + 1e-7) == math.pi / 2
+    assert rules.normal_near_absolute_angle(2 * math.pi - 1e-7) == 0.0
+
+
+def test_scoring_constants():
+    assert rules.last_survivor_bonus(2) == 10
+    assert rules.last_survivor_bonus(5) == 40
+    assert rules.bullet_kill_bonus(540.0) == pytest.approx(108.0)
+    assert rules.ram_kill_bonus(10.0) == pytest.approx(3.0)
