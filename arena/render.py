@@ -391,12 +391,8 @@ class Viewer:
                     self._handle_events()
                 return not self.closed
             self._skip_round = None
-        self.screen.blit(self.renderer.draw_surface(snapshot, tracked if deaths is None else deaths), (0, 0))
-        if self.paused:
-            self.renderer.backend.text((self.renderer.width / 2, self.renderer.height / 2),
-                                       "paused: space plays, right arrow steps", TEXT_COLOR, 18)
-            self.screen.blit(self.renderer.surface, (0, 0))
-        self.pg.display.flip()
+        self.renderer.draw_surface(snapshot, tracked if deaths is None else deaths)
+        self._present()
         self._wait(snapshot.round)
         return not self.closed
 
@@ -411,6 +407,14 @@ class Viewer:
         """Close the window."""
         self.closed = True
         self.pg.display.quit()
+
+    def _present(self) -> None:
+        """Put the last drawn turn on the screen, with a note while paused."""
+        if self.paused:
+            self.renderer.backend.text((self.renderer.width / 2, self.renderer.height / 2),
+                                       "paused: space plays, right arrow steps", TEXT_COLOR, 18)
+        self.screen.blit(self.renderer.surface, (0, 0))
+        self.pg.display.flip()
 
     def _wait(self, round_num: int) -> None:
         """Handle keys until this turn's time is up, or while paused until a step or unpause."""
@@ -437,6 +441,8 @@ class Viewer:
             if event.key == pg.K_SPACE:
                 self.paused = not self.paused
                 self._due = time.perf_counter()
+                if self.paused:
+                    self._present()
             elif event.key == pg.K_RIGHT:
                 self.paused = self._step = True
             elif event.key in (pg.K_PLUS, pg.K_EQUALS, pg.K_KP_PLUS):
