@@ -28,12 +28,12 @@ def replay(
     png_every: Annotated[tuple[int, Path] | None, typer.Option(
         metavar="N DIR", help="Write every Nth turn as a PNG file into DIR.", show_default=False)] = None,
     round_num: Annotated[int | None, typer.Option(
-        "--round", help="Only this round (1 is the first) [default: all]", show_default=False)] = None,
+        "--round", help="Only this round (1 is the first) \\[default: all]", show_default=False)] = None,
     step: Annotated[int, typer.Option(help="Put every Nth turn into the animation.")] = 1,
     fps: Annotated[float, typer.Option(
         help="Frames per second of the animation, turns per second in the window.")] = 30.0,
     scale: Annotated[float | None, typer.Option(
-        help="Picture size relative to the battlefield [default: 1; the window: fit the screen]",
+        help="Picture size relative to the battlefield \\[default: 1; the window: fit the screen]",
         show_default=False)] = None,
     window: Annotated[bool, typer.Option(
         "--window", help="Watch it in a window: space pauses, right arrow steps, + / - change the speed, "
