@@ -69,8 +69,11 @@ class BattleSettings:
     """Turns without 10 energy lost before every robot is zapped 0.1 per turn."""
     hide_enemy_names: bool = False
     """Robots see anonymous names for their enemies."""
-    turn_time_limit: float | None = 0.02
-    """Seconds a robot may think per turn before it skips turns (10x on a round's first turn); None: no limit."""
+    turn_time_limit: float | None = 0.1
+    """Seconds a robot may think per turn before it skips turns (10x on a round's first turn); None: no limit.
+
+    Generous by default (sample bots need ~0.02 ms) so that load on a shared machine cannot make a seeded battle
+    differ; Robocode's own limit is measured per machine (about 6.5 ms here)."""
     hang_timeout: float = 1.0
     """Seconds of bot code in one turn after which the bot is stopped and disabled."""
     max_turns_per_round: int | None = None
@@ -350,9 +353,18 @@ class Battle:
     def _shuffled(self, items: list) -> list:
         """A random permutation of ``items`` (Fisher-Yates on the battle's generator)."""
         out = list(items)
-        for i in range(len(out) - 1, 0, -1):
-            j = int(self._uniform() * (i + 1))
+        n = len(out)
+        if n < 2:
+            return out
+        if self._uniform_pos + n > len(self._uniforms):
+            self._uniforms = self.rng.random(1024).tolist()
+            self._uniform_pos = 0
+        uniforms, pos = self._uniforms, self._uniform_pos
+        for i in range(n - 1, 0, -1):
+            j = int(uniforms[pos] * (i + 1))
+            pos += 1
             out[i], out[j] = out[j], out[i]
+        self._uniform_pos = pos
         return out
 
     # --- round start ------------------------------------------------------------------------------------------

@@ -74,16 +74,22 @@ class Commands:
 
     def validate(self) -> None:
         """Clamp or ignore out-of-range or NaN values as Robocode's ``validateCommands`` does."""
-        if math.isnan(self.max_turn_rate):
-            self.max_turn_rate = rules.MAX_TURN_RATE
-        self.max_turn_rate = min(abs(self.max_turn_rate), rules.MAX_TURN_RATE)
-        if math.isnan(self.max_velocity):
-            self.max_velocity = rules.MAX_VELOCITY
-        self.max_velocity = min(abs(self.max_velocity), rules.MAX_VELOCITY)
-        for name in ("distance_remaining", "body_turn_remaining", "gun_turn_remaining", "radar_turn_remaining"):
-            if math.isnan(getattr(self, name)):
-                setattr(self, name, 0.0)
-        if self.fire_power is not None and math.isnan(self.fire_power):
+        rate = self.max_turn_rate
+        if not 0.0 <= rate <= rules.MAX_TURN_RATE:
+            self.max_turn_rate = rules.MAX_TURN_RATE if rate != rate else min(abs(rate), rules.MAX_TURN_RATE)
+        velocity = self.max_velocity
+        if not 0.0 <= velocity <= rules.MAX_VELOCITY:
+            self.max_velocity = rules.MAX_VELOCITY if velocity != velocity else min(abs(velocity),
+                                                                                      rules.MAX_VELOCITY)
+        if self.distance_remaining != self.distance_remaining:
+            self.distance_remaining = 0.0
+        if self.body_turn_remaining != self.body_turn_remaining:
+            self.body_turn_remaining = 0.0
+        if self.gun_turn_remaining != self.gun_turn_remaining:
+            self.gun_turn_remaining = 0.0
+        if self.radar_turn_remaining != self.radar_turn_remaining:
+            self.radar_turn_remaining = 0.0
+        if self.fire_power is not None and self.fire_power != self.fire_power:
             self.fire_power = None
 
 

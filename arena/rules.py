@@ -156,8 +156,8 @@ def new_velocity(velocity: float, distance: float, max_velocity: float = MAX_VEL
     """Velocity after one turn of driving toward a signed remaining distance (Robocode 1.9 movement rules)."""
     if distance < 0:
         return -new_velocity(-velocity, -distance, max_velocity)
-    if distance == math.inf:
-        goal = max_velocity
+    if distance >= 20.0:
+        goal = max_velocity  # max_velocity_for_distance(d) >= 8 from d = 20 on, and the cap is at most 8
     else:
         goal = min(max_velocity_for_distance(distance), max_velocity)
     if velocity >= 0:
@@ -170,7 +170,7 @@ def stopping_distance(velocity: float) -> float:
     distance = 0.0
     speed = abs(velocity)
     while speed > 0:
-        speed = new_velocity(speed, 0.0)
+        speed = speed - DECELERATION if speed > DECELERATION else 0.0  # new_velocity(speed, 0), unrolled
         distance += speed
     return distance
 
