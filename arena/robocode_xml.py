@@ -1,10 +1,13 @@
 """Reader for real Robocode 1.9.3.9 `-recordXML` battle traces (streaming, stdlib only).
 
-Layout of the file (all coordinates in pixels with y up, all angles in radians, 0 = north, clockwise):
-`<record><recordInfo robotCount roundsCount><rules battlefieldWidth ... gunCoolingRate inactivityTime/>`
-`<rounds><turns value=N/>...</rounds></recordInfo><turns><turn round turn><robots><robot .../>...</robots>`
-`<bullets><bullet .../>...</bullets></turn>...</turns></record>`. Rounds are 0-based; turn 0 (the start
-positions) is recorded, so a round of N recorded turns holds turns 0..N-1.
+File layout (pixels, origin bottom-left, y up; angles in radians, 0 = north, clockwise):
+`<record><recordInfo robotCount roundsCount><rules battlefieldWidth battlefieldHeight numRounds gunCoolingRate
+inactivityTime/><rounds><turns value=N/>...</rounds></recordInfo><turns><turn round turn><robots><robot id
+vsName state energy x y bodyHeading gunHeading radarHeading gunHeat velocity teamName name sName [out]><score
+.../></robot>...</robots><bullets><bullet id state power [victim] x y [frame] [isExplosion explosion]/>...
+</bullets></turn>...</turns></record>`. Rounds are 0-based; turn 0 (the start positions) is recorded, so a
+round of N recorded turns holds turns 0..N-1. Bullets carry no heading (only state FIRED would, and it never
+appears: a bullet moves in the turn it is fired), so `BulletTurn.heading` is derived from the motion.
 """
 
 from __future__ import annotations
@@ -14,11 +17,13 @@ import os
 import re
 import xml.etree.ElementTree as ET
 from collections.abc import Collection, Iterator
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
+from typing import BinaryIO
 
 __all__ = [
     "BattleSettings",
     "BulletState",
+    "BulletTurn",
     "RobocodeRecording",
     "RobotScore",
     "RobotTurn",
@@ -31,7 +36,7 @@ __all__ = [
 
 @dataclass(frozen=True)
 class BattleSettings:
-    """Battle rules from `<recordInfo>`: field size, rounds, cooling, inactivity and round lengths."""
+    """Battle rules from `<recordInfo>` (field, rounds, cooling, round lengths) and the robots' names."""
 
     width: int
     height: int
@@ -41,6 +46,7 @@ class BattleSettings:
     robot_count: int
     rounds_count: int
     turns_per_round: tuple[int, ...]
+    robot_names: tuple[str, ...] = ()
 
 
 @dataclass(frozen=True)
@@ -337,7 +343,7 @@ def iter_robocode_turns(
     rounds: int | Collection[int] | None = None,
     max_turns: int | None = None,
 ) -> Iterator[BattleSettings | Turn]:
-    """Stream a trace: yields its BattleSettings first, then each selected Turn in file order.
+    """Stream a trace: yields its BattleSettings (with robot names) first, then each selected Turn in order.
 
     `rounds`: an int keeps the first n rounds, a collection keeps those 0-based indices; `max_turns` keeps at
     most that many turns (0..max_turns-1) per round. Reading stops once nothing more is wanted.
@@ -346,17 +352,27 @@ def iter_robocode_turns(
     wanted, last_round = _round_filter(rounds)
     if max_turns is not None and max_turns < 0:
         raise ValueError("max_turns must be >= 0")
-    if last_round is not None and last_round < 0:
-        return
+    with open(where, "rb") as fh:
+        yield from _iter_file(fh, where, wanted, last_round, max_turns)
+
+
+def _iter_file(
+    fh: BinaryIO,
+    where: str,
+    wanted: Collection[int] | None,
+    last_round: int | None,
+    max_turns: int | None,
+) -> Iterator[BattleSettings | Turn]:
+    """The body of iter_robocode_turns on an open file."""
     stack: list[str] = []
     turns_parent: ET.Element | None = None
     seen_info = seen_turns = False
-    done_rounds: set[int] = set()
+    pending: BattleSettings | None = None
     prev_key: tuple[int, int] | None = None
     prev_bullets: dict[str, BulletTurn] = {}
     prev_robots: dict[int, RobotTurn] = {}
     try:
-        for event, elem in ET.iterparse(where, events=("start", "end")):
+        for event, elem in ET.iterparse(fh, events=("start", "end")):
             if event == "start":
                 stack.append(elem.tag)
                 if len(stack) == 1 and elem.tag != "record":
@@ -369,12 +385,19 @@ def iter_robocode_turns(
             stack.pop()
             if elem.tag == "recordInfo" and len(stack) == 1:
                 seen_info = True
-                yield _parse_settings(elem, where)
+                pending = _parse_settings(elem, where)
                 elem.clear()
             elif elem.tag == "turn" and len(stack) == 2 and turns_parent is not None:
                 rnd, tnum = _int(elem, "round", where), _int(elem, "turn", where)
+                if pending is not None:
+                    names = tuple(
+                        r.get("name") or r.get("sName") or f"robot{r.get('id')}" for r in elem.iter("robot")
+                    )
+                    yield replace(pending, robot_names=names)
+                    pending = None
+                    if last_round is not None and last_round < 0:
+                        return  # no rounds wanted
                 if prev_key is not None and rnd != prev_key[0]:
-                    done_rounds.add(prev_key[0])
                     prev_bullets, prev_robots = {}, {}
                     if last_round is not None and prev_key[0] >= last_round:
                         return
@@ -404,6 +427,8 @@ def iter_robocode_turns(
                 turns_parent.clear()
         if not seen_info:
             raise ValueError(f"{where}: no <recordInfo> element: not a Robocode -recordXML file")
+        if pending is not None:
+            yield pending
         if not seen_turns:
             raise ValueError(f"{where}: no <turns> element: not a Robocode -recordXML file")
     except ET.ParseError as exc:
@@ -423,14 +448,11 @@ def read_robocode_xml(
     `rounds` (an int = the first n rounds, or 0-based indices) and `max_turns` (per round) limit what is kept.
     """
     settings: BattleSettings | None = None
-    names: tuple[str, ...] = ()
     by_round: dict[int, list[Turn]] = {}
     for item in iter_robocode_turns(path, rounds=rounds, max_turns=max_turns):
         if isinstance(item, BattleSettings):
             settings = item
             continue
-        if not names:
-            names = tuple(r.name for r in item.robots)
         by_round.setdefault(item.round, []).append(item)
     where = os.fspath(path)
     if settings is None:
@@ -446,4 +468,4 @@ def read_robocode_xml(
         if max_turns is None and expected is not None and len(turns) != expected:
             raise ValueError(f"{where}: round {rnd} has {len(turns)} turns, header says {expected}")
         out.append(RoundRecording(round=rnd, turns=tuple(turns), complete=complete))
-    return RobocodeRecording(settings=settings, robot_names=names, rounds=tuple(out))
+    return RobocodeRecording(settings=settings, robot_names=settings.robot_names, rounds=tuple(out))
