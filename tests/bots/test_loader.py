@@ -9,7 +9,7 @@ import pytest
 
 from bots.loader import BotLoadError, load_bot_class
 from bots.robot import Robot
-from bots.samples import SAMPLE_BOTS, SAMPLE_DESCRIPTIONS
+from bots.samples import SAMPLE_BOTS, SAMPLE_DESCRIPTIONS, describe
 
 BOT_FILE = """\
 from bots import AdvancedRobot, Robot
@@ -63,6 +63,7 @@ def test_registry_lists_every_sample_with_a_description() -> None:
     assert set(SAMPLE_BOTS) == expected
     assert set(SAMPLE_DESCRIPTIONS) == expected
     assert all(d and "\n" not in d for d in SAMPLE_DESCRIPTIONS.values())
+    assert describe("SpinBot") == SAMPLE_DESCRIPTIONS["SpinBot"]
 
 
 @pytest.mark.parametrize("name", list(SAMPLE_BOTS))

@@ -1,0 +1,158 @@
+"""Turn a bot spec ("SpinBot", "path/to/file.py:Class", "package.module:Class") into a bot class."""
+
+from __future__ import annotations
+
+import hashlib
+import importlib
+import importlib.util
+import inspect
+import sys
+from pathlib import Path
+from types import ModuleType
+
+from bots.samples import SAMPLE_BOTS
+
+__all__ = ["BotLoadError", "load_bot_class"]
+
+# Modules loaded from files live under this prefix, one name per resolved path.
+FILE_MODULE_PREFIX = "tankarena_bot_files"
+
+
+class BotLoadError(ValueError):
+    """A bot spec that names no loadable bot class; the message says what was wrong and what exists."""
+
+
+def load_bot_class(spec: str) -> type:
+    """Load the bot class named by `spec`: a built-in name, `file.py[:Class]` or `package.module:Class`."""
+    text = spec.strip()
+    if not text:
+        raise BotLoadError(f"empty bot spec; built-in bots: {_builtin_list()}")
+    file_part, colon, class_name = text.rpartition(":")
+    if colon and file_part.endswith(".py"):
+        return _load_from_file(Path(file_part), class_name.strip() or None, spec)
+    if text.endswith(".py"):
+        return _load_from_file(Path(text), None, spec)
+    if colon:
+        return _load_from_module(file_part.strip(), class_name.strip(), spec)
+    return _load_builtin(text)
+
+
+def _one_line(message: str) -> str:
+    """Collapse a message onto one line."""
+    return " ".join(message.split())
+
+
+def _builtin_list() -> str:
+    """The built-in bot names, comma-separated."""
+    return ", ".join(SAMPLE_BOTS)
+
+
+def _normalise(name: str) -> str:
+    """Built-in lookup key: case-insensitive, Robocode's "sample." prefix and underscores dropped."""
+    key = name.strip().casefold()
+    key = key.removeprefix("sample.")
+    return key.replace("_", "").replace("-", "")
+
+
+def _load_builtin(name: str) -> type:
+    """Load a built-in sample bot by name ("SpinBot", "spinbot", "sample.SpinBot")."""
+    by_key = {_normalise(n): n for n in SAMPLE_BOTS}
+    found = by_key.get(_normalise(name))
+    if found is None:
+        raise BotLoadError(
+            f"unknown bot {name!r}: not a built-in bot ({_builtin_list()}); "
+            "for your own bot use path/to/file.py[:Class] or package.module:Class"
+        )
+    module_name, _, class_name = SAMPLE_BOTS[found].partition(":")
+    return _load_from_module(module_name, class_name, name)
+
+
+def _load_from_module(module_name: str, class_name: str, spec: str) -> type:
+    """Import `module_name` and return its bot class `class_name`."""
+    if not module_name or not class_name:
+        raise BotLoadError(f"bad bot spec {spec!r}: expected package.module:ClassName")
+    try:
+        module = importlib.import_module(module_name)
+    except SyntaxError as e:
+        raise BotLoadError(_one_line(f"syntax error in module {module_name!r}: {_syntax_detail(e)}")) from e
+    except Exception as e:
+        raise BotLoadError(
+            _one_line(f"cannot import module {module_name!r} for bot {spec!r}: {type(e).__name__}: {e}")
+        ) from e
+    return _pick_class(module, class_name, f"module {module_name!r}")
+
+
+def _load_from_file(path: Path, class_name: str | None, spec: str) -> type:
+    """Execute the Python file `path` as a fresh module and return its bot class."""
+    if not path.is_file():
+        where = "a directory, not a file" if path.is_dir() else "no such file"
+        raise BotLoadError(f"cannot load bot {spec!r}: {str(path)!r} is {where}")
+    resolved = path.resolve()
+    digest = hashlib.sha1(str(resolved).encode()).hexdigest()[:12]
+    stem = "".join(c if c.isalnum() else "_" for c in resolved.stem)
+    module_name = f"{FILE_MODULE_PREFIX}.{stem}_{digest}"
+    module_spec = importlib.util.spec_from_file_location(module_name, resolved)
+    if module_spec is None or module_spec.loader is None:
+        raise BotLoadError(f"cannot load bot {spec!r}: {str(path)!r} is not a Python file")
+    module = importlib.util.module_from_spec(module_spec)
+    _ensure_file_package()
+    sys.modules[module_name] = module
+    try:
+        module_spec.loader.exec_module(module)
+    except SyntaxError as e:
+        del sys.modules[module_name]
+        raise BotLoadError(_one_line(f"syntax error in {str(path)!r}: {_syntax_detail(e)}")) from e
+    except Exception as e:
+        del sys.modules[module_name]
+        raise BotLoadError(_one_line(f"error while loading {str(path)!r}: {type(e).__name__}: {e}")) from e
+    return _pick_class(module, class_name, repr(str(path)))
+
+
+def _ensure_file_package() -> None:
+    """Register the namespace package that holds modules loaded from files."""
+    if FILE_MODULE_PREFIX not in sys.modules:
+        package = ModuleType(FILE_MODULE_PREFIX, "Bot modules loaded from files by bots.loader.")
+        package.__path__ = []
+        sys.modules[FILE_MODULE_PREFIX] = package
+
+
+def _syntax_detail(e: SyntaxError) -> str:
+    """`line N: message` for a SyntaxError."""
+    return f"line {e.lineno}: {e.msg}" if e.lineno is not None else str(e.msg)
+
+
+def _bot_classes(module: ModuleType) -> list[type]:
+    """The bot classes defined in `module` (not the ones it imports)."""
+    from bots.robot import Robot
+
+    return [
+        obj
+        for obj in vars(module).values()
+        if inspect.isclass(obj)
+        and issubclass(obj, Robot)
+        and obj is not Robot
+        and obj.__module__ == module.__name__
+    ]
+
+
+def _pick_class(module: ModuleType, class_name: str | None, where: str) -> type:
+    """Return the bot class `class_name` from `module`, or its only bot class when no name is given."""
+    from bots.robot import Robot
+
+    found = _bot_classes(module)
+    names = ", ".join(c.__name__ for c in found) or "none"
+    if class_name is None:
+        if len(found) == 1:
+            return found[0]
+        if not found:
+            raise BotLoadError(f"no bot class in {where} (a bot subclasses bots.Robot or AdvancedRobot)")
+        raise BotLoadError(f"{where} holds several bot classes ({names}); name one as file.py:ClassName")
+    obj = getattr(module, class_name, None)
+    if obj is None:
+        raise BotLoadError(f"no class {class_name!r} in {where}; bot classes there: {names}")
+    if not (inspect.isclass(obj) and issubclass(obj, Robot)):
+        raise BotLoadError(
+            f"{class_name!r} in {where} is not a bot (not a subclass of bots.Robot); "
+            f"bot classes there: {names}"
+        )
+    return obj

@@ -1,0 +1,42 @@
+"""The classic Robocode sample bots, ported one per file, plus SmoothSpinBot."""
+
+from __future__ import annotations
+
+# Built-in name -> "module:Class" (what `bots.loader.load_bot_class` accepts).
+SAMPLE_BOTS: dict[str, str] = {
+    "SpinBot": "bots.samples.spin_bot:SpinBot",
+    "Walls": "bots.samples.walls:Walls",
+    "Tracker": "bots.samples.tracker:Tracker",
+    "TrackFire": "bots.samples.track_fire:TrackFire",
+    "Crazy": "bots.samples.crazy:Crazy",
+    "Fire": "bots.samples.fire:Fire",
+    "RamFire": "bots.samples.ram_fire:RamFire",
+    "Corners": "bots.samples.corners:Corners",
+    "SittingDuck": "bots.samples.sitting_duck:SittingDuck",
+    "MyFirstRobot": "bots.samples.my_first_robot:MyFirstRobot",
+    "VelociRobot": "bots.samples.veloci_robot:VelociRobot",
+    "Target": "bots.samples.target:Target",
+    "SmoothSpinBot": "bots.samples.smooth_spin_bot:SmoothSpinBot",
+}
+
+# Built-in name -> one line for `tankarena bots`.
+SAMPLE_DESCRIPTIONS: dict[str, str] = {
+    "SpinBot": "Moves in a circle, firing hard when an enemy is detected.",
+    "Walls": "Moves around the outer edge with the gun facing in.",
+    "Tracker": "Locks onto a robot, moves close, fires when close.",
+    "TrackFire": "Sits still; tracks and fires at the nearest robot it sees.",
+    "Crazy": "Moves around in a crazy pattern, firing lightly.",
+    "Fire": "Sits still, spins its gun around, moves when hit.",
+    "RamFire": "Drives at robots trying to ram them; fires when it hits them.",
+    "Corners": "Moves to a corner and swings its gun back and forth; tries a new corner after a bad death.",
+    "SittingDuck": "Sits still doing nothing; counts its rounds and battles in a data file.",
+    "MyFirstRobot": "Moves in a seesaw motion and spins the gun around at each end.",
+    "VelociRobot": "RateControlRobot: drives forward and back at set rates with its gun spinning.",
+    "Target": "Sits still; moves every time its energy drops by 20 (custom event).",
+    "SmoothSpinBot": "SpinBot with wall smoothing: circles at v=5 and never drives into a wall.",
+}
+
+
+def describe(name: str) -> str:
+    """The one-line description of the built-in bot `name` (exact name, as in SAMPLE_BOTS)."""
+    return SAMPLE_DESCRIPTIONS[name]
