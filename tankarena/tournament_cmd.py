@@ -58,8 +58,6 @@ def tournament(
     )] = 600.0,
 ) -> None:
     """Run a tournament: every match's result appended to --out as it ends, then a summary and report."""
-    from rich.console import Console
-
     from tankarena.cli import fail
     from tournaments import RunOptions, run_tournament
     from tournaments.backends import BACKENDS
@@ -93,9 +91,10 @@ def tournament(
         fail(str(exc))
     options = RunOptions(backend=backend, workers=workers, memory_limit_mb=memory_limit or None,  # type: ignore[arg-type]
                          match_timeout=match_timeout or None, ray_address=ray_address)
-    console = Console()
+    console = _console()
+    where = "in this process" if backend == "serial" else f"on {workers} {backend} worker(s)"
     typer.echo(f"tournament: {config.mode} of {len(config.bots)} bots, {config.rounds} rounds per pairing, "
-               f"seed {config.seed}, {workers} {backend} worker(s), results in {out}", err=True)
+               f"seed {config.seed}, {where}, results in {out}", err=True)
     progress = ProgressBar() if sys.stderr.isatty() else NoProgress()
     try:
         summary = run_tournament(config, out, options, resume=resume, retry_failed=retry_failed,
@@ -114,8 +113,6 @@ def report(
     directory: Annotated[Path, typer.Argument(help="A tournament's results directory (its --out).")],
 ) -> None:
     """Rebuild a tournament's summary.json, summary.csv, report.md and heatmap from its match lines alone."""
-    from rich.console import Console
-
     from tankarena.cli import fail
     from tournaments import summarize
     from tournaments.report import write_reports
@@ -128,7 +125,7 @@ def report(
     except (StoreError, ValueError) as exc:
         fail(str(exc))
     paths = write_reports(directory, summary)
-    print_summary(summary, Console())
+    print_summary(summary, _console())
     if not summary.complete:
         missing = summary.scheduled_matches - summary.played_matches - len(summary.failures)
         typer.echo(f"note: {missing} matches are missing; finish with "
@@ -155,6 +152,13 @@ def _config(given: dict[str, Any], stored_in: Path | None) -> Any:  # noqa: ANN4
     if chosen.get("turn_time_limit") == 0:
         chosen["turn_time_limit"] = None
     return TournamentConfig.from_dict({**base, **chosen})
+
+
+def _console() -> Any:  # noqa: ANN401 - rich.console.Console, imported lazily
+    """The terminal's width on a terminal; wide when the tables go to a file or a pipe."""
+    from rich.console import Console
+
+    return Console() if sys.stdout.isatty() else Console(width=200)
 
 
 def _has_ray() -> bool:

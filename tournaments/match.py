@@ -2,9 +2,11 @@
 
 from __future__ import annotations
 
+import tempfile
 import time
 import traceback
 from collections.abc import Callable
+from pathlib import Path
 
 from arena import BattleResults
 from bots import Robot, create_battle
@@ -37,6 +39,9 @@ class BotCache:
 def play_match(config: TournamentConfig, match: Match, resolve: BotResolver) -> MatchRecord:
     """Run ``match`` here (in the main thread, where the engine's hang watchdog works) and record it.
 
+    Each match gives its bots a fresh, empty data directory, so that what a bot wrote in an earlier match (on
+    whichever worker) cannot change this one: the results stay the same however the matches are spread.
+
     A bot that raises, hangs or skips turns is a fault inside an ``ok`` match (the engine disables it and
     plays on); a bot that cannot be loaded, memory running out or an engine error makes the match ``failed``.
     """
@@ -46,9 +51,11 @@ def play_match(config: TournamentConfig, match: Match, resolve: BotResolver) -> 
     started = time.perf_counter()
     try:
         classes = [resolve(spec) for spec in specs]
-        battle = create_battle(classes, config.battle_settings(match.rounds), seed=match.seed)
-        names = battle.names
-        results = battle.run()
+        with tempfile.TemporaryDirectory(prefix="tankarena-match-") as data_dir:
+            battle = create_battle(classes, config.battle_settings(match.rounds), seed=match.seed,
+                                   data_dir=Path(data_dir))
+            names = battle.names
+            results = battle.run()
     except BotLoadError as exc:
         return failed_record(config, match, f"cannot load a bot: {exc}", time.perf_counter() - started)
     except MemoryError:

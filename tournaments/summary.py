@@ -104,6 +104,10 @@ class Summary:
     cells: tuple[PairingCell, ...]
     match_seconds: float = field(default=0.0, compare=False)
     """Seconds spent in matches (the sum over workers): the only part that depends on the machine."""
+    _by_pair: dict[tuple[str, str], PairingCell] = field(init=False, repr=False, compare=False)
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "_by_pair", {(c.bot, c.opponent): c for c in self.cells})
 
     @property
     def complete(self) -> bool:
@@ -112,10 +116,7 @@ class Summary:
 
     def cell(self, bot: str, opponent: str) -> PairingCell | None:
         """``bot`` against ``opponent``, or None if they never met."""
-        for candidate in self.cells:
-            if candidate.bot == bot and candidate.opponent == opponent:
-                return candidate
-        return None
+        return self._by_pair.get((bot, opponent))
 
     def to_dict(self) -> dict[str, Any]:
         """summary.json's content: deterministic except for ``timing``."""

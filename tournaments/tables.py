@@ -15,7 +15,8 @@ def print_summary(summary: Summary, console: Console) -> None:
     """Print the ranking, then the pairing matrix."""
     console.print(ranking_table(summary))
     if len(summary.rows) <= MAX_MATRIX_BOTS:
-        console.print(matrix_table(summary))
+        label = max(len(name) for name in summary.config.labels.values()) + 4
+        console.print(matrix_table(summary, intervals=console.width >= label + 8 * len(summary.rows) + 4))
     if summary.failures:
         console.print(f"[red]{len(summary.failures)} failed match(es)[/red]; see report.md")
 
@@ -40,14 +41,15 @@ def ranking_table(summary: Summary) -> Table:
     return table
 
 
-def matrix_table(summary: Summary) -> Table:
-    """Who beats whom: the row bot's score share against each column bot, with its round-win interval."""
+def matrix_table(summary: Summary, intervals: bool = True) -> Table:
+    """Who beats whom: the row bot's score share against each column bot, and its round-win interval."""
     order = [row.bot for row in summary.rows]
     names = summary.config.labels
-    table = Table(title="score share (%) of the row bot against the column bot; below: its round-win 95% CI")
-    table.add_column("")
+    title = "score share (%) of the row bot against the column bot"
+    table = Table(title=title + ("; below: its round-win 95% CI" if intervals else ""))
+    table.add_column("", no_wrap=True)
     for i in range(len(order)):
-        table.add_column(str(i + 1), justify="right")
+        table.add_column(str(i + 1), justify="right", no_wrap=True)
     for i, bot in enumerate(order):
         cells = []
         for opponent in order:
@@ -56,7 +58,9 @@ def matrix_table(summary: Summary) -> Table:
                 cells.append("")
                 continue
             colour = "green" if cell.percent > 50 else "red" if cell.percent < 50 else "white"
-            cells.append(f"[{colour}]{cell.percent:.0f}[/{colour}]\n"
-                         f"[dim]{100 * cell.win_low:.0f}-{100 * cell.win_high:.0f}[/dim]")
+            text = f"[{colour}]{cell.percent:.0f}[/{colour}]"
+            if intervals:
+                text += f"\n[dim]{100 * cell.win_low:.0f}-{100 * cell.win_high:.0f}[/dim]"
+            cells.append(text)
         table.add_row(f"{i + 1}. {names[bot]}", *cells)
     return table

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from collections.abc import Iterator, Sequence
+from collections.abc import Generator, Sequence
 from typing import Literal, Protocol
 
 from tournaments.config import TournamentConfig
@@ -16,6 +16,6 @@ BACKENDS: tuple[BackendName, ...] = ("serial", "process", "ray")
 class Backend(Protocol):
     """Runs matches and yields each one's record as it finishes, in any order; closing it stops the work."""
 
-    def run(self, config: TournamentConfig, matches: Sequence[Match]) -> Iterator[MatchRecord]:
+    def run(self, config: TournamentConfig, matches: Sequence[Match]) -> Generator[MatchRecord, None, None]:
         """Play ``matches``; each yields exactly one record (a failed one if it could not be played)."""
         ...

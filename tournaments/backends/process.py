@@ -17,7 +17,7 @@ import signal
 import sys
 import time
 from collections import deque
-from collections.abc import Iterator, Sequence
+from collections.abc import Generator, Sequence
 from multiprocessing.connection import Connection, wait
 from multiprocessing.process import BaseProcess
 
@@ -41,7 +41,7 @@ class ProcessBackend:
         self.match_timeout = match_timeout
         self.poll_interval = poll_interval
 
-    def run(self, config: TournamentConfig, matches: Sequence[Match]) -> Iterator[MatchRecord]:
+    def run(self, config: TournamentConfig, matches: Sequence[Match]) -> Generator[MatchRecord, None, None]:
         """Play ``matches`` on the pool; yields records as matches finish."""
         pending = deque(matches)
         context = multiprocessing.get_context("spawn")

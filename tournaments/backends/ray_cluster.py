@@ -14,7 +14,7 @@ import math
 import tempfile
 import time
 from collections import deque
-from collections.abc import Iterator, Sequence
+from collections.abc import Generator, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -37,7 +37,7 @@ class RayBackend:
         self.match_timeout = match_timeout
         self.rounds_per_task = rounds_per_task
 
-    def run(self, config: TournamentConfig, matches: Sequence[Match]) -> Iterator[MatchRecord]:
+    def run(self, config: TournamentConfig, matches: Sequence[Match]) -> Generator[MatchRecord, None, None]:
         """Play ``matches`` on the cluster; yields records batch by batch as batches finish."""
         import ray
 
@@ -79,7 +79,7 @@ class RayBackend:
 
     @staticmethod
     def _split_or_fail(config: TournamentConfig, batch: list[Match], reason: str,
-                       queue: deque[list[Match]]) -> Iterator[MatchRecord]:
+                       queue: deque[list[Match]]) -> Generator[MatchRecord, None, None]:
         """Retry a failed batch's matches one by one; a single match that failed is recorded as failed."""
         if len(batch) > 1:
             queue.extendleft([match] for match in reversed(batch))

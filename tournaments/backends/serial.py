@@ -3,7 +3,7 @@ crashes the interpreter takes the tournament with it (the process backend isolat
 
 from __future__ import annotations
 
-from collections.abc import Iterator, Sequence
+from collections.abc import Generator, Sequence
 
 from tournaments.config import TournamentConfig
 from tournaments.match import BotCache, play_match
@@ -14,7 +14,7 @@ from tournaments.schedule import Match
 class SerialBackend:
     """Plays the matches in the calling (main) thread."""
 
-    def run(self, config: TournamentConfig, matches: Sequence[Match]) -> Iterator[MatchRecord]:
+    def run(self, config: TournamentConfig, matches: Sequence[Match]) -> Generator[MatchRecord, None, None]:
         """Play each match in turn."""
         cache = BotCache()
         for match in matches:
