@@ -226,7 +226,8 @@ class Battle:
 
     def __init__(self, settings: BattleSettings, controllers: Sequence[Controller], seed: int | None = None,
                  positions: Sequence[InitialPosition | None] | None = None,
-                 data_dir: Path | None = None) -> None:
+                 data_dir: Path | None = None,
+                 obstacles: Sequence[Sequence[tuple[float, float]]] | None = None) -> None:
         if not controllers:
             raise ValueError("a battle needs at least one robot")
         self.settings = settings
@@ -240,6 +241,12 @@ class Battle:
         self.space = ArenaSpace(settings.width, settings.height)
         for _ in self.robots:
             self.space.add_tank(-100.0, -100.0)
+        self.obstacles = tuple(tuple((float(x), float(y)) for x, y in vertices) for vertices in obstacles or ())
+        """Static obstacles: robots stop on them like on walls, bullets end on them, radar cannot see through."""
+        for vertices in self.obstacles:
+            if len(vertices) < 2:
+                raise ValueError(f"an obstacle needs at least two vertices, not {vertices}")
+            self.space.add_obstacle(list(vertices))
         self.bullets: list[_BulletPeer] = []
         self.round_num = -1
         self.time = 0
@@ -333,7 +340,7 @@ class Battle:
             for r in self.robots)
         bullets = tuple(BulletSnapshot(b.owner.index, b.x, b.y, b.heading, b.power, b.state, b.frame,
                                        None if b.victim is None else b.victim.index) for b in self.bullets)
-        return TurnSnapshot(self.round_num, self.time, robots, bullets)
+        return TurnSnapshot(self.round_num, self.time, robots, bullets, self.obstacles)
 
     @property
     def names(self) -> list[str]:
@@ -408,6 +415,8 @@ class Battle:
         robot.commands = Commands(colors=colors)
 
     def _valid_spot(self, robot: _RobotPeer) -> bool:
+        if self.obstacles and self.space.box_hits_obstacle(robot.x, robot.y):
+            return False
         for other in self.robots:
             if other is not robot and other.index < robot.index and boxes_overlap(
                     robot.x, robot.y, other.box_x, other.box_y):
@@ -478,6 +487,8 @@ class Battle:
                     bullet.state = "hit_wall"
                     bullet.frame = 0
                     self._add_event(bullet.owner, BulletMissedEvent(time=self.time, bullet=bullet.bullet))
+                if bullet.active and self.obstacles:
+                    self._check_bullet_hits_obstacle(bullet)
                 if bullet.active:
                     self._check_bullet_hits_robot(bullet)
                 if bullet.active:
@@ -489,6 +500,17 @@ class Battle:
                 bullet.state = "inactive"
             bullet.sync()
         self.bullets = [b for b in self.bullets if b.state != "inactive"]
+
+    def _check_bullet_hits_obstacle(self, bullet: _BulletPeer) -> None:
+        x0, y0, x1, y1 = bullet.line
+        alpha = self.space.segment_hits_obstacle(x0, y0, x1, y1)
+        if alpha is None:
+            return
+        bullet.x, bullet.y = x0 + alpha * (x1 - x0), y0 + alpha * (y1 - y0)
+        bullet.line = (x0, y0, bullet.x, bullet.y)
+        bullet.state = "hit_wall"
+        bullet.frame = 0
+        self._add_event(bullet.owner, BulletMissedEvent(time=self.time, bullet=bullet.bullet))
 
     def _check_bullet_hits_robot(self, bullet: _BulletPeer) -> None:
         x0, y0, x1, y1 = bullet.line
@@ -555,6 +577,8 @@ class Battle:
         self._update_radar_heading(robot, commands)
         self._update_movement(robot, commands)
         self._check_wall_collision(robot, commands)
+        if self.obstacles:
+            self._check_obstacle_collision(robot, commands, last_x, last_y)
         self._check_robot_collision(robot, commands)
         if not robot.scan:
             robot.scan = (robot.last_heading != robot.heading or robot.last_gun_heading != robot.gun_heading
@@ -653,6 +677,23 @@ class Battle:
         robot.velocity = 0.0
         robot.state = "hit_wall"
 
+    def _check_obstacle_collision(self, robot: _RobotPeer, commands: Commands, last_x: float,
+                                  last_y: float) -> None:
+        """An obstacle stops a robot like a wall: back to where it was, with a HitWallEvent and wall damage."""
+        shape = self.space.box_hits_obstacle(robot.box_x, robot.box_y)
+        if shape is None:
+            return
+        point = shape.point_query((robot.x, robot.y)).point
+        bearing = math.atan2(point[0] - robot.x, point[1] - robot.y) - robot.heading
+        self._add_event(robot, HitWallEvent(time=self.time, bearing_radians=rules.normal_relative_angle(bearing)))
+        if robot.kind.takes_wall_damage:
+            self._set_energy(robot, robot.energy - rules.wall_hit_damage(robot.velocity), reset_inactivity=False)
+        robot.x, robot.y = last_x, last_y
+        self._update_box(robot)
+        commands.distance_remaining = 0.0
+        robot.velocity = 0.0
+        robot.state = "hit_wall"
+
     def _check_robot_collision(self, robot: _RobotPeer, commands: Commands) -> None:
         robot.in_collision = False
         for other in self.robots:
@@ -721,7 +762,8 @@ class Battle:
             if other is robot or not other.alive:
                 continue
             if sector_intersects_box(robot.x, robot.y, rules.RADAR_SCAN_RADIUS, start, sweep, other.box_x,
-                                     other.box_y):
+                                     other.box_y) and not (
+                    self.obstacles and self.space.segment_hits_obstacle(robot.x, robot.y, other.x, other.y)):
                 dx, dy = other.x - robot.x, other.y - robot.y
                 self._add_event(robot, ScannedRobotEvent(
                     time=self.time, name=self._name_for(robot, other), energy=other.energy,

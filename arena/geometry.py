@@ -74,6 +74,27 @@ class ArenaSpace:
             return True
         return shape.point_query((x0, y0)).distance <= 0.0
 
+    def box_hits_obstacle(self, x: float, y: float) -> pymunk.Shape | None:
+        """The first obstacle a robot box centred on (x, y) overlaps, if any (pymunk broad phase, exact test)."""
+        if not self.obstacles:
+            return None
+        half = rules.ROBOT_HALF_SIZE
+        box = pymunk.BB(x - half, y - half, x + half, y + half)
+        for shape in self.space.bb_query(box, pymunk.ShapeFilter(mask=OBSTACLE_CATEGORY)):
+            vertices = ([shape.a, shape.b] if isinstance(shape, pymunk.Segment)
+                        else shape.get_vertices())  # type: ignore[attr-defined]
+            if box_overlaps_polygon(box.left, box.bottom, box.right, box.top, vertices):
+                return shape
+        return None
+
+    def segment_hits_obstacle(self, x0: float, y0: float, x1: float, y1: float) -> float | None:
+        """Fraction (0..1) along the segment where it first meets an obstacle, or None."""
+        if not self.obstacles:
+            return None
+        info = self.space.segment_query_first((x0, y0), (x1, y1), 0.0,
+                                              pymunk.ShapeFilter(mask=OBSTACLE_CATEGORY))
+        return None if info is None else info.alpha
+
     def ray_cast(self, x: float, y: float, heading: float, max_range: float, mask: int,
                  ignore_tank: int | None = None) -> float:
         """Distance along ``heading`` to the first shape of the categories in ``mask`` (``max_range`` if none)."""
@@ -91,6 +112,26 @@ def boxes_overlap(x0: float, y0: float, x1: float, y1: float) -> bool:
     """True if two robot boxes centred on (x0, y0) and (x1, y1) overlap strictly (touching is not a collision)."""
     size = rules.ROBOT_SIZE
     return abs(x0 - x1) < size and abs(y0 - y1) < size
+
+
+def box_overlaps_polygon(left: float, bottom: float, right: float, top: float,
+                         vertices: list) -> bool:
+    """Separating-axis test of an axis-aligned box against a convex polygon or a segment (strict overlap)."""
+    xs = [v[0] for v in vertices]
+    ys = [v[1] for v in vertices]
+    if max(xs) <= left or min(xs) >= right or max(ys) <= bottom or min(ys) >= top:
+        return False
+    corners = ((left, bottom), (right, bottom), (right, top), (left, top))
+    count = len(vertices)
+    for i in range(count if count > 2 else 1):
+        ax, ay = vertices[i]
+        bx, by = vertices[(i + 1) % count]
+        nx, ny = by - ay, ax - bx
+        box_proj = [nx * cx + ny * cy for cx, cy in corners]
+        poly_proj = [nx * vx + ny * vy for vx, vy in vertices]
+        if max(box_proj) <= min(poly_proj) or max(poly_proj) <= min(box_proj):
+            return False
+    return True
 
 
 def segment_box_bounds_overlap(x0: float, y0: float, x1: float, y1: float, cx: float, cy: float) -> bool:

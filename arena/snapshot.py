@@ -57,3 +57,5 @@ class TurnSnapshot:
     time: int
     robots: tuple[RobotSnapshot, ...]
     bullets: tuple[BulletSnapshot, ...]
+    obstacles: tuple[tuple[tuple[float, float], ...], ...] = ()
+    """The battle's static obstacles, each a tuple of (x, y) vertices (the same object every turn)."""

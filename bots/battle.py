@@ -32,14 +32,15 @@ def make_controllers(bots: Sequence[BotSpec], seed: int | None = None) -> list[C
 
 def create_battle(bots: Sequence[BotSpec], settings: BattleSettings | None = None, seed: int | None = None,
                   positions: Sequence[InitialPosition | None] | None = None,
-                  data_dir: Path | None = None) -> Battle:
+                  data_dir: Path | None = None,
+                  obstacles: Sequence[Sequence[tuple[float, float]]] | None = None) -> Battle:
     """A ready-to-run battle between ``bots``.
 
     >>> results = create_battle(["SpinBot", "Walls"], BattleSettings(num_rounds=3), seed=1).run()  # doctest: +SKIP
     >>> print(results.table())                                                                     # doctest: +SKIP
     """
     return Battle(settings or BattleSettings(), make_controllers(bots, seed), seed=seed, positions=positions,
-                  data_dir=data_dir)
+                  data_dir=data_dir, obstacles=obstacles)
 
 
 def parse_positions(text: str) -> list[InitialPosition]:

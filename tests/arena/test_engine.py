@@ -250,3 +250,26 @@ def test_melee_of_five_gives_placements_and_survival():
 def test_duplicate_names_get_robocode_suffixes():
     battle = Battle(BattleSettings(num_rounds=1), [BotController(Duck), BotController(Duck)])
     assert battle.names == ["Duck (1)", "Duck (2)"]
+
+
+class Driver(AdvancedRobot):
+    def run(self):
+        self.ahead(400)
+
+
+def test_obstacles_stop_robots_bullets_and_radar():
+    wall = [(380.0, 200.0), (420.0, 200.0), (420.0, 400.0), (380.0, 400.0)]
+    battle = create_battle([Driver, FireAlways], BattleSettings(num_rounds=1, turn_time_limit=None), seed=1,
+                           positions=[(200, 300, 90), (600, 300, 270)], obstacles=[wall])
+    snaps = []
+    battle.add_observer(snaps.append)
+    battle.start_round()
+    while battle.time < 80:
+        battle.step()
+    driver, shooter = snaps[-1].robots
+    assert driver.x <= 380 - 18 + 8  # stopped in front of the obstacle, not through it
+    assert driver.velocity == 0
+    assert shooter.energy < 100  # the shooter fired ...
+    assert driver.energy < 100  # ... and the driver, an AdvancedRobot, took damage from the obstacle
+    assert all(b.x >= 420 - 1e-6 for s in snaps for b in s.bullets)  # no bullet got past the obstacle
+    assert snaps[-1].obstacles == (tuple(wall),)
