@@ -13,8 +13,10 @@ from pathlib import Path
 from tournament_helpers import comparable, small_config, spec
 
 from tournaments import RunOptions, run_tournament
+from tournaments.match import failed_record
 from tournaments.report import SUMMARY_JSON
-from tournaments.store import MATCHES_FILE
+from tournaments.schedule import schedule
+from tournaments.store import MATCHES_FILE, ResultStore
 
 ROUNDS = 8
 
@@ -67,3 +69,14 @@ def test_ctrl_c_keeps_every_finished_match_and_says_how_to_resume(tmp_path: Path
     assert f"tankarena tournament --resume --out {out}" in errors
     assert "Traceback" not in errors
     assert matches.read_bytes().endswith(b"\n")
+
+
+def test_retry_failed_plays_failed_matches_again(tmp_path: Path) -> None:
+    config = small_config("Spinner", "Turret")
+    run_tournament(config, tmp_path, RunOptions(backend="serial"))
+    ResultStore.open(tmp_path).append(failed_record(config, schedule(config)[0], "worker died: killed"))
+    resumed = run_tournament(None, tmp_path, RunOptions(backend="serial"), resume=True)
+    assert [f.match for f in resumed.failures] == [0]                   # --resume alone keeps the failure
+    retried = run_tournament(None, tmp_path, RunOptions(backend="serial"), resume=True, retry_failed=True)
+    assert not retried.failures and retried.played_matches == 2
+    assert len(_complete_lines(tmp_path / MATCHES_FILE)) == 4             # appended, never rewritten
