@@ -1,0 +1,75 @@
+"""The tankarena command as a user runs it."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+
+from typer.testing import CliRunner
+
+from tankarena.cli import app
+
+runner = CliRunner()
+
+
+def test_battle_prints_robocodes_results_table():
+    result = runner.invoke(app, ["battle", "SpinBot", "SittingDuck", "--rounds", "2", "--seed", "1"])
+    assert result.exit_code == 0, result.output
+    lines = result.stdout.splitlines()
+    assert lines[0] == "Results for 2 rounds"
+    assert lines[2].startswith("1st: SpinBot\t360 (100%)\t100\t20\t200\t40\t")
+
+
+def test_battle_json_and_results_file(tmp_path):
+    out = tmp_path / "results.txt"
+    result = runner.invoke(app, ["battle", "Walls", "Fire", "--rounds", "2", "--seed", "3", "--json",
+                                 "--results", str(out)])
+    assert result.exit_code == 0, result.output
+    data = json.loads(result.stdout)
+    assert [r["name"] for r in data["robots"]] == [line.split("\t")[0].split(": ")[1]
+                                                  for line in out.read_text().splitlines()[2:]]
+    assert len(data["rounds"]) == 2 and all(r["turns"] > 0 for r in data["rounds"])
+    assert {"survival", "last_survivor_bonus", "bullet_damage", "bullet_kill_bonus", "ram_damage",
+            "ram_kill_bonus", "firsts", "seconds", "thirds"} <= set(data["robots"][0])
+
+
+def test_same_seed_same_output():
+    args = ["battle", "Crazy", "Tracker", "--rounds", "2", "--seed", "9", "--json"]
+    assert runner.invoke(app, args).stdout == runner.invoke(app, args).stdout
+
+
+def test_positions_fix_the_start():
+    result = runner.invoke(app, ["battle", "SittingDuck", "SittingDuck", "--rounds", "1", "--positions",
+                                 "(100,100,0),(700,500,90)", "--json"])
+    assert result.exit_code == 0, result.output
+
+
+def test_bad_input_gets_a_message_and_a_non_zero_exit():
+    cases = {
+        ("battle", "SpinBot", "NoSuchBot"): "NoSuchBot",
+        ("battle", "SpinBot", "Walls", "--rounds", "0"): "at least one round",
+        ("battle", "SpinBot", "Walls", "--width", "300"): "width must be between 400 and 5000",
+        ("battle", "SpinBot", "Walls", "--positions", "(1,2)"): "a position is (x,y,heading)",
+    }
+    for args, message in cases.items():
+        result = runner.invoke(app, list(args))
+        assert result.exit_code != 0, args
+        assert message in result.output, (args, result.output)
+        assert "Traceback" not in result.output
+    assert runner.invoke(app, ["battle"]).exit_code != 0
+
+
+def test_bots_lists_the_samples():
+    result = runner.invoke(app, ["bots"])
+    assert result.exit_code == 0
+    names = [line.split()[0] for line in result.stdout.splitlines()]
+    for bot in ("SpinBot", "SmoothSpinBot", "Walls", "Tracker", "TrackFire", "Crazy", "Fire", "RamFire", "Corners",
+                "SittingDuck", "MyFirstRobot", "VelociRobot", "Target"):
+        assert bot in names
+
+
+def test_importing_arena_loads_neither_pygame_nor_torch():
+    code = "import sys, arena, bots; print('pygame' in sys.modules, 'torch' in sys.modules)"
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
+    assert out.split() == ["False", "False"]
