@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import json
+import subprocess
+import sys
 from pathlib import Path
 
 import pytest
@@ -68,3 +70,10 @@ def test_resume_keeps_the_stored_settings_and_refuses_changed_ones(tmp_path: Pat
     code, output = _run("tournament", spec("Spinner"), spec("Turret"), *SMALL, "--out", str(out))
     assert code == 2 and "already holds a tournament" in output
     assert json.loads((out / SUMMARY_JSON).read_text())["matches"]["played"] == 2
+
+
+def test_importing_tournaments_loads_no_heavy_library() -> None:
+    code = ("import sys, tournaments, tankarena.cli; "
+            "print([m for m in ('matplotlib', 'torch', 'ray', 'pygame') if m in sys.modules])")
+    found = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert found.stdout.strip() == "[]"
