@@ -58,6 +58,8 @@ class ArenaConfig:
     """Fixed starts (x, y, heading in degrees; None = random), learners first, then opponents."""
     fire_rule: macro.FireRule = macro.FireRule()
     """The gun rule of the discrete mode."""
+    obstacles: Sequence[Sequence[tuple[float, float]]] = ()
+    """Static obstacles, each a polygon's vertices in battlefield pixels (as ``arena.Battle`` takes them)."""
 
     def __post_init__(self) -> None:
         if self.n_agents < 1:
@@ -269,7 +271,7 @@ class ArenaCore:
         config = self.config
         opponents = make_controllers(list(config.opponents), seed=seed)
         battle = Battle(config.settings, [*self.learners.values(), *opponents], seed=seed,
-                        positions=config.positions)
+                        positions=config.positions, obstacles=config.obstacles)
         names = battle.names
         for index, learner in enumerate(self.learners.values()):
             learner.opponent_names = [n for i, n in enumerate(names) if i != index]

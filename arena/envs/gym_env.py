@@ -7,11 +7,8 @@ from typing import TYPE_CHECKING, Any
 
 import gymnasium
 
-from arena.battle import BattleSettings, InitialPosition
-from arena.envs import macro
-from arena.envs.core import ActionMode, ArenaConfig, ArenaCore, ObservationMode
+from arena.envs.core import ArenaConfig, ArenaCore
 from arena.envs.pettingzoo_env import RENDER_FPS, ArenaRendering, action_space, observation_space
-from arena.envs.rewards import RewardWeights
 
 if TYPE_CHECKING:
     from bots.battle import BotSpec
@@ -20,8 +17,6 @@ ENV_ID = "tankarena/Duel-v0"
 """The id to pass to ``gymnasium.make``."""
 MAX_EPISODE_STEPS = 3000
 """The time limit ``gymnasium.make`` wraps the environment in (``max_episode_steps``)."""
-DEFAULT_FIRE_RULE = macro.FireRule()
-"""The discrete mode's gun rule unless ``fire_rule`` is given."""
 
 
 class DuelEnv(ArenaRendering, gymnasium.Env):
@@ -52,8 +47,9 @@ class DuelEnv(ArenaRendering, gymnasium.Env):
 
     ## Arguments
     ``opponent``: a bot name (``"SittingDuck"``, ``"path/to/bot.py:Class"``), class or controller, or a list
-    of them; the other keywords as in :class:`arena.envs.ArenaConfig`; ``render_mode``: None,
-    ``"rgb_array"`` or ``"human"``.
+    of them; ``render_mode``: None, ``"rgb_array"`` or ``"human"``; the other keywords are those of
+    :class:`arena.envs.ArenaConfig` (``action_mode``, ``observation``, ``turns_per_action``, ``reward``,
+    ``settings``, ``positions``, ``fire_rule``, ``obstacles``).
 
     ## Version history
     - v0: first version.
@@ -61,22 +57,18 @@ class DuelEnv(ArenaRendering, gymnasium.Env):
 
     metadata = {"render_modes": ["human", "rgb_array"], "render_fps": RENDER_FPS}
 
-    def __init__(self, opponent: BotSpec | Sequence[BotSpec] = "SittingDuck", *,
-                 action_mode: ActionMode = "continuous", observation: ObservationMode = "vector",
-                 turns_per_action: int = 1, reward: str | RewardWeights = "score",
-                 settings: BattleSettings | None = None,
-                 positions: Sequence[InitialPosition | None] | None = None,
-                 fire_rule: macro.FireRule = DEFAULT_FIRE_RULE,
-                 render_mode: str | None = None) -> None:
+    def __init__(self, opponent: BotSpec | Sequence[BotSpec] = "SittingDuck", render_mode: str | None = None,
+                 **options: Any) -> None:
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:
             raise ValueError(f"render_mode must be one of {self.metadata['render_modes']} or None, "
                              f"not {render_mode!r}")
+        for name in ("n_agents", "opponents", "max_cycles"):
+            if name in options:
+                raise TypeError(f"DuelEnv has one learner against `opponent`, and gymnasium.make's "
+                                f"max_episode_steps limits its episodes: {name}= is not an option here")
         single = isinstance(opponent, str) or not isinstance(opponent, Sequence)
-        opponents = [opponent] if single else opponent
-        options: dict[str, Any] = {} if settings is None else {"settings": settings}
-        self.config = ArenaConfig(n_agents=1, opponents=tuple(opponents), action_mode=action_mode,
-                                  observation=observation, turns_per_action=turns_per_action, max_cycles=None,
-                                  reward=reward, positions=positions, fire_rule=fire_rule, **options)
+        opponents = (opponent,) if single else tuple(opponent)
+        self.config = ArenaConfig(n_agents=1, opponents=opponents, max_cycles=None, **options)
         self.core = ArenaCore(self.config)
         self.render_mode = render_mode
         self.observation_space = observation_space(self.config)

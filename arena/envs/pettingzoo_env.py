@@ -52,14 +52,13 @@ class ArenaRendering:
         settings = self.core.config.settings
         if self._drawing is None:
             from arena import render
-            from arena.recording import DeathClock
 
             if self.render_mode == "human":
                 self._drawing = render.Viewer(settings.width, settings.height, settings.num_rounds,
                                               tps=RENDER_FPS)
             else:
                 self._drawing = (render.Renderer(settings.width, settings.height,
-                                                 num_rounds=settings.num_rounds), DeathClock())
+                                                 num_rounds=settings.num_rounds), render.DeathClock())
         snapshot = battle.snapshot()
         if self.render_mode == "human":
             self._drawing.show(snapshot)
@@ -146,7 +145,8 @@ class ArenaParallelEnv(ArenaRendering, ParallelEnv):
     ## Arguments
     ``parallel_env(n_agents=1, opponents=(), action_mode="continuous", observation="vector",
     turns_per_action=1, max_cycles=3000, reward="score", settings=BattleSettings(turn_time_limit=None),
-    positions=None, fire_rule=FireRule(), render_mode=None)``: see :class:`arena.envs.ArenaConfig`.
+    positions=None, fire_rule=FireRule(), obstacles=(), render_mode=None)``: see
+    :class:`arena.envs.ArenaConfig`.
     ``render_mode``: None, ``"rgb_array"`` (``render()`` returns the battle as an RGB array) or ``"human"`` (a
     window, drawn after every step).
 

@@ -186,10 +186,21 @@ def test_bad_options_say_what_is_allowed() -> None:
         parallel_env(opponents=["SittingDuck"], reward="points")
     with pytest.raises(ValueError, match="at least two tanks"):
         parallel_env()
+    with pytest.raises(TypeError, match="n_agents= is not an option"):
+        DuelEnv(n_agents=2)
     par = parallel_env(opponents=["SittingDuck"], action_mode="discrete")
     par.reset(seed=1)
     with pytest.raises(ValueError, match="a discrete action is 0..3"):
         par.step({"agent_0": 7})
+
+
+def test_obstacles_stop_the_tank_like_a_wall() -> None:
+    wall = [(300.0, 100.0), (320.0, 100.0), (320.0, 500.0), (300.0, 500.0)]
+    par = parallel_env(opponents=["SittingDuck"], reward="events", obstacles=[wall],
+                       positions=[(200, 300, 90), (600, 300, 0)])
+    par.reset(seed=1)
+    rewards = [par.step({"agent_0": action(velocity=1.0)})[1]["agent_0"] for _ in range(20)]
+    assert -2.0 in rewards and par.core.battle.snapshot().robots[0].x < 300 - rules.ROBOT_HALF_SIZE + 1
 
 
 def test_importing_arena_loads_no_rl_library_and_envs_no_bots() -> None:
