@@ -571,10 +571,12 @@ class Battle:
         robot.last_heading, robot.last_gun_heading, robot.last_radar_heading = (
             robot.heading, robot.gun_heading, robot.radar_heading)
         last_x, last_y = robot.x, robot.y
-        if not robot.in_collision:
+        if not robot.in_collision and commands.body_turn_remaining != 0:
             self._update_heading(robot, commands)
-        self._update_gun_heading(robot, commands)
-        self._update_radar_heading(robot, commands)
+        if commands.gun_turn_remaining != 0 or robot.gun_heading != robot.last_gun_heading:
+            self._update_gun_heading(robot, commands)
+        if commands.radar_turn_remaining != 0 or robot.radar_heading != robot.last_radar_heading:
+            self._update_radar_heading(robot, commands)
         self._update_movement(robot, commands)
         self._check_wall_collision(robot, commands)
         if self.obstacles:
@@ -629,6 +631,9 @@ class Battle:
 
     def _update_movement(self, robot: _RobotPeer, commands: Commands) -> None:
         distance = commands.distance_remaining
+        if distance == 0 and robot.velocity == 0:  # standing still: Robocode's update changes nothing else
+            robot.is_overdriving = False
+            return
         velocity = rules.new_velocity(robot.velocity, distance, commands.max_velocity)
         robot.velocity = velocity
         if abs(velocity) < rules.NEAR_DELTA and robot.is_overdriving:
@@ -804,6 +809,7 @@ class Battle:
 
     def _wake_robots(self) -> None:
         """Steps 8-9: publish each robot's status and let it think (random order)."""
+        alive = sum(1 for r in self.robots if r.alive)
         for robot in self._shuffled(self.robots):
             if robot.finished:
                 continue
@@ -818,7 +824,7 @@ class Battle:
                     self._punish(robot, "skipped-turns",
                                  f"skipped more than {rules.MAX_SKIPPED_TURNS} turns in a row")
                 continue
-            status = self._status(robot)
+            status = self._status(robot, alive)
             events = robot.events
             robot.events = []
             self._call_controller(robot, lambda r=robot, s=status, e=events: r.controller.think(s, e))
@@ -941,9 +947,11 @@ class Battle:
             return f"#{other.index + 1}"
         return other.name
 
-    def _status(self, robot: _RobotPeer) -> RobotStatus:
+    def _status(self, robot: _RobotPeer, alive: int | None = None) -> RobotStatus:
         c = robot.commands
-        others = sum(1 for r in self.robots if r.alive) - (1 if robot.alive else 0)
+        if alive is None:
+            alive = sum(1 for r in self.robots if r.alive)
+        others = alive - (1 if robot.alive else 0)
         return RobotStatus(robot.energy, robot.x, robot.y, robot.heading, robot.gun_heading, robot.radar_heading,
                            robot.velocity, c.body_turn_remaining, c.gun_turn_remaining, c.radar_turn_remaining,
                            c.distance_remaining, robot.gun_heat, others, 0, self.round_num,
