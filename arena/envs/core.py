@@ -32,6 +32,7 @@ ObservationMode = Literal["vector", "study"]
 
 CONTINUOUS_ACTIONS = ("velocity", "body_turn", "gun_turn", "radar_turn", "fire")
 """The entries of a continuous action, each in [-1, 1]."""
+_STILL = (0.0, 0.0, 0.0, 0.0, None)
 
 
 @dataclass(frozen=True)
@@ -118,7 +119,10 @@ class LearnerController:
         self.events: list[Event] = []
         self._width = float(config.settings.width)
         self._height = float(config.settings.height)
-        self._action: int | tuple[float, float, float, float, float | None] = (0.0, 0.0, 0.0, 0.0, None)
+        self._macro = 0
+        """The held macro action (discrete mode)."""
+        self._rates: tuple[float, float, float, float, float | None] = _STILL
+        """The held velocity, turn rates and fire power (continuous mode)."""
 
     # --- the engine's side ----------------------------------------------------------------------------------
     def start_round(self, statics: RobotStatics, commands: Commands, status: RobotStatus) -> None:
@@ -135,7 +139,7 @@ class LearnerController:
         self.won = self.round_ended = self.finished = False
         self.gained = 0.0
         self.events = []
-        self._action = 0 if self.discrete else (0.0, 0.0, 0.0, 0.0, None)
+        self._macro, self._rates = 0, _STILL
 
     def think(self, status: RobotStatus, events: Sequence[Event]) -> None:
         """Take in the turn's status and events; the environment decides the next commands."""
@@ -174,7 +178,7 @@ class LearnerController:
             index = int(action)
             if not 0 <= index < macro.NUM_ACTIONS:
                 raise ValueError(f"a discrete action is 0..{macro.NUM_ACTIONS - 1}, not {action!r}")
-            self._action = index
+            self._macro = index
             return
         values = action.tolist() if isinstance(action, np.ndarray) else [float(v) for v in action]
         if len(values) != len(CONTINUOUS_ACTIONS):
@@ -182,7 +186,7 @@ class LearnerController:
                              f"{CONTINUOUS_ACTIONS}, not {len(values)}")
         velocity, body, gun, radar, fire = [(-1.0 if v < -1.0 else 1.0 if v > 1.0 else v) if v == v else 0.0
                                             for v in values]
-        self._action = (velocity * rules.MAX_VELOCITY, body * rules.MAX_TURN_RATE, gun * rules.GUN_TURN_RATE,
+        self._rates = (velocity * rules.MAX_VELOCITY, body * rules.MAX_TURN_RATE, gun * rules.GUN_TURN_RATE,
                         radar * rules.RADAR_TURN_RATE,
                         rules.MIN_BULLET_POWER + fire * (rules.MAX_BULLET_POWER - rules.MIN_BULLET_POWER)
                         if fire > 0 else None)
@@ -193,7 +197,7 @@ class LearnerController:
         if self.discrete:
             status = self.status
             assert status is not None
-            orders = macro.orders(self._action, status.x, status.y, status.heading_radians,  # type: ignore[arg-type]
+            orders = macro.orders(self._macro, status.x, status.y, status.heading_radians,
                                   status.gun_heading_radians, status.radar_heading_radians, status.gun_heat,
                                   status.energy, self.memory.nearest(status.x, status.y), status.time,
                                   self._width, self._height, self.config.fire_rule)
@@ -204,7 +208,7 @@ class LearnerController:
             c.radar_turn_remaining = orders.radar_turn
             c.fire_power = orders.fire_power
             return
-        velocity, body, gun, radar, power = self._action  # type: ignore[misc]
+        velocity, body, gun, radar, power = self._rates
         c.max_velocity = abs(velocity)
         c.distance_remaining = math.copysign(math.inf, velocity) if velocity else 0.0
         c.body_turn_remaining = body

@@ -85,12 +85,12 @@ class ArenaParallelEnv(ArenaRendering, ParallelEnv):
     ## Action space
     ``action_mode="continuous"``: ``Box(-1, 1, (5,), float32)``, per-turn rates held for the whole step:
 
-    | index | action     | meaning                                                                     |
-    |-------|------------|-----------------------------------------------------------------------------|
-    | 0     | velocity   | target velocity x 8 px/turn (negative: backwards; accelerate 1, brake 2)   |
-    | 1     | body_turn  | body turn x 10 deg/turn, right positive (Robocode caps it at 10 - 0.75 abs(v)) |
-    | 2     | gun_turn   | gun turn x 20 deg/turn                                                      |
-    | 3     | radar_turn | radar turn x 45 deg/turn                                                    |
+    | index | action     | meaning                                                                      |
+    |-------|------------|------------------------------------------------------------------------------|
+    | 0     | velocity   | target velocity x 8 px/turn (negative: backwards; accelerate 1, brake 2)     |
+    | 1     | body_turn  | body turn x 10 deg/turn, right positive (Robocode: at most 10 - 0.75 abs(v)) |
+    | 2     | gun_turn   | gun turn x 20 deg/turn                                                       |
+    | 3     | radar_turn | radar turn x 45 deg/turn                                                     |
     | 4     | fire       | <= 0: hold fire; > 0: fire power 0.1 + 2.9 x fire as soon as the gun is cool |
 
     ``action_mode="discrete"``: ``Discrete(4)``, the seed study's macro actions (``arena.envs.macro``): 0
