@@ -864,6 +864,7 @@ class BotController:
         self._greenlet: greenlet.greenlet | None = None
         self._round_class: type[Robot] = bot_class
         self._round_num = -1
+        self._last_events: list[Event] = []
         self.output: list[str] = []
 
     def start_round(self, statics: RobotStatics, commands: Commands, status: RobotStatus) -> None:
@@ -893,7 +894,7 @@ class BotController:
             while True:
                 robot.execute_turn()
         except _RobotStopped:
-            pass
+            self._deliver_last_events(robot)
         except BotTimeout:
             raise
         except _EventInterrupted:
@@ -904,6 +905,20 @@ class BotController:
             if robot.out.lines:
                 self.output.extend(f"[{self.name}] {line}" for line in robot.out.lines)
 
+    def _deliver_last_events(self, robot: Robot) -> None:
+        """After the bot's code has unwound, dispatch what is left (DeathEvent, WinEvent...), as Robocode does."""
+        manager = robot._events
+        manager.queue.extend(self._last_events)
+        self._last_events = []
+        manager.top_priority = _NO_PRIORITY
+        manager.interruptible.clear()
+        manager.custom_events.clear()
+        while manager.queue:
+            try:
+                manager.process_events(robot._status.time)
+            except (_RobotStopped, _EventInterrupted):
+                continue  # a blocking call in a last handler ends that handler
+
     def think(self, status: RobotStatus, events: Sequence[Event]) -> None:
         """Resume the bot with the new turn's status and events; it runs until its next turn ends."""
         g = self._greenlet
@@ -913,16 +928,15 @@ class BotController:
         g.switch(status, events)
 
     def round_over(self, events: Sequence[Event]) -> None:
-        """Deliver the last events (DeathEvent, WinEvent, RoundEndedEvent ...) and stop the bot's code."""
+        """Stop the bot's code, then deliver the last events (DeathEvent, WinEvent, RoundEndedEvent ...)."""
         g = self._greenlet
         self.stopping = True
+        self._greenlet = None
         if g is None or g.dead:
             return
-        robot = self.robot
-        assert robot is not None
-        if events and g:
-            self.engine = g.parent = greenlet.getcurrent()
-            g.switch(robot._status, events)
-        if not g.dead:
+        self._last_events = list(events)
+        self.engine = g.parent = greenlet.getcurrent()
+        if g:
             g.throw(_RobotStopped)
-        self._greenlet = None
+        else:
+            g.kill()  # never started: nothing to deliver

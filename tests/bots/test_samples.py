@@ -197,10 +197,6 @@ def test_target_moves_only_after_losing_20_energy() -> None:
     assert target.output[0].startswith("[Target] Ouch, down to ")
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="bots.robot drops the DeathEvent if the robot dies inside a handler; Robocode always delivers it",
-)
 def test_corners_moves_on_to_the_next_corner_after_each_poor_death_within_a_battle() -> None:
     for _battle in range(2):
         corners = BotController(load_bot_class("Corners"))
