@@ -342,6 +342,10 @@ class Battle:
                                        None if b.victim is None else b.victim.index) for b in self.bullets)
         return TurnSnapshot(self.round_num, self.time, robots, bullets, self.obstacles)
 
+    def round_score(self, index: int) -> float:
+        """Robot ``index``'s Robocode score so far in the current round (what reward functions read)."""
+        return self.robots[index].stats.round_score
+
     @property
     def names(self) -> list[str]:
         """The robots' names in battle order (duplicates numbered as Robocode does)."""

@@ -10,8 +10,9 @@ agent's episode ends), one turn for all tanks at a time.
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
+from functools import partial
 from typing import TYPE_CHECKING, Any, Literal
 
 import numpy as np
@@ -21,7 +22,7 @@ from arena.battle import Battle, BattleSettings, InitialPosition
 from arena.controller import Commands, RobotKind, RobotStatics
 from arena.envs import macro
 from arena.envs.observation import RadarMemory, observation_vector
-from arena.envs.rewards import RewardWeights, RoundScore, event_reward, reward_weights
+from arena.envs.rewards import RewardWeights, event_reward, reward_weights
 from arena.events import DeathEvent, Event, RobotStatus, RoundEndedEvent, WinEvent
 
 if TYPE_CHECKING:
@@ -110,7 +111,9 @@ class LearnerController:
         self.opponent_indices: list[int] = []
         """Their battle indices."""
         self.memory = RadarMemory([], [])
-        self.score = RoundScore(config.robot_count)
+        self.read_score: Callable[[], float] = lambda: 0.0
+        """This tank's Robocode score so far in the round, read from the engine (set by the core)."""
+        self.score = 0.0
         self.alive = True
         self.won = False
         self.round_ended = False
@@ -134,7 +137,7 @@ class LearnerController:
         commands.adjust_radar_for_body_turn_set = True
         self.status = status
         self.memory = RadarMemory(self.opponent_names, self.opponent_indices)
-        self.score = RoundScore(statics.robot_count)
+        self.score = 0.0
         self.alive = True
         self.won = self.round_ended = self.finished = False
         self.gained = 0.0
@@ -154,7 +157,9 @@ class LearnerController:
             self._absorb(events)
 
     def _absorb(self, events: Sequence[Event]) -> None:
-        self.gained += self.score.update(events, self.memory.last_energy)
+        score = self.read_score()
+        self.gained += score - self.score
+        self.score = score
         assert self.status is not None
         self.memory.update(self.status, events)
         self.events.extend(events)
@@ -278,6 +283,7 @@ class ArenaCore:
                         positions=config.positions, obstacles=config.obstacles)
         names = battle.names
         for index, learner in enumerate(self.learners.values()):
+            learner.read_score = partial(battle.round_score, index)
             learner.opponent_names = [n for i, n in enumerate(names) if i != index]
             learner.opponent_indices = [i for i in range(len(names)) if i != index]
         self.battle = battle
@@ -327,5 +333,5 @@ class ArenaCore:
         learner = self.learners[name]
         battle = self.battle
         assert battle is not None
-        return {"round": battle.round_num, "turn": battle.time, "score": learner.score.total,
+        return {"round": battle.round_num, "turn": battle.time, "score": learner.score,
                 "won": learner.won}

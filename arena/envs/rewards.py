@@ -1,17 +1,13 @@
 """Rewards: the change in a tank's Robocode score, event rewards such as the seed study's, or a mix.
 
-The engine does not publish a robot's score during a round, so :class:`RoundScore` rebuilds it from the
-robot's own events with Robocode's scoring rules (``arena/scoring.py``). It is exact but for a killing bullet:
-the victim's energy before the hit (which caps the damage score) is taken from the robot's last scan of it.
+The score part is read from the engine (``Battle.round_score``), so it is Robocode's own score exactly.
 """
 
 from __future__ import annotations
 
-from collections import defaultdict
-from collections.abc import Callable, Sequence
+from collections.abc import Sequence
 from dataclasses import dataclass
 
-from arena import rules
 from arena.events import (
     BulletHitEvent,
     DeathEvent,
@@ -19,7 +15,6 @@ from arena.events import (
     HitByBulletEvent,
     HitRobotEvent,
     HitWallEvent,
-    RobotDeathEvent,
     WinEvent,
 )
 
@@ -61,44 +56,6 @@ def reward_weights(reward: str | RewardWeights) -> RewardWeights:
     except KeyError:
         raise ValueError(f"reward must be one of {sorted(REWARD_PRESETS)} or a RewardWeights, "
                          f"not {reward!r}") from None
-
-
-class RoundScore:
-    """One robot's Robocode score in the current round, rebuilt from its events."""
-
-    __slots__ = ("robot_count", "total", "_damage_dealt")
-
-    def __init__(self, robot_count: int) -> None:
-        self.robot_count = robot_count
-        self.total = 0.0
-        self._damage_dealt: defaultdict[str, float] = defaultdict(float)
-
-    def update(self, events: Sequence[Event], last_energy: Callable[[str], float | None]) -> float:
-        """Score a turn's events; ``last_energy(name)`` is an enemy's energy at its last scan."""
-        gained = 0.0
-        for event in events:
-            if isinstance(event, BulletHitEvent):
-                damage = rules.bullet_damage(event.bullet.power)
-                if event.energy > 0:
-                    score = damage
-                else:
-                    before = last_energy(event.name)
-                    score = damage if before is None else min(damage, before)
-                self._damage_dealt[event.name] += score
-                gained += score
-                if event.energy <= 0:
-                    gained += rules.bullet_kill_bonus(self._damage_dealt[event.name])
-            elif isinstance(event, HitRobotEvent) and event.is_my_fault:
-                self._damage_dealt[event.name] += rules.ROBOT_HIT_DAMAGE
-                gained += rules.ROBOT_HIT_BONUS
-                if event.energy == 0:
-                    gained += rules.ram_kill_bonus(self._damage_dealt[event.name])
-            elif isinstance(event, RobotDeathEvent):
-                gained += rules.SURVIVAL_SCORE
-            elif isinstance(event, WinEvent):
-                gained += rules.last_survivor_bonus(self.robot_count)
-        self.total += gained
-        return gained
 
 
 def event_reward(weights: RewardWeights, events: Sequence[Event]) -> float:
