@@ -36,8 +36,13 @@ from arena.events import (
     SkippedTurnEvent,
     WinEvent,
 )
-from arena.geometry import ArenaSpace, boxes_overlap, sector_intersects_box, segment_box_bounds_overlap, \
-    segments_intersect
+from arena.geometry import (
+    ArenaSpace,
+    boxes_overlap,
+    sector_intersects_box,
+    segment_box_bounds_overlap,
+    segments_intersect,
+)
 from arena.scoring import RobotResult, RobotStatistics, rank_results, results_table
 from arena.snapshot import BulletSnapshot, RobotSnapshot, TurnSnapshot
 from arena.watchdog import BotTimeout, Watchdog

@@ -8,7 +8,6 @@ into the commands. The engine never imports ``bots``.
 from __future__ import annotations
 
 import enum
-import math
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path

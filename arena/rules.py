@@ -104,9 +104,8 @@ def turn_rate_degrees(velocity: Number) -> Number:
 
 def bullet_damage(power: Number) -> Number:
     """Damage a bullet of this power does to the robot it hits: 4p, plus 2(p-1) above power 1."""
-    return 4 * power + 2 * np.maximum(power - 1, 0) if isinstance(power, np.ndarray) else (
-        4 * power + (2 * (power - 1) if power > 1 else 0.0)
-    )
+    extra = np.maximum(power - 1, 0.0) if isinstance(power, np.ndarray) else max(power - 1, 0.0)
+    return 4 * power + 2 * extra
 
 
 def bullet_hit_bonus(power: Number) -> Number:
@@ -126,9 +125,8 @@ def gun_heat(power: Number) -> Number:
 
 def wall_hit_damage(velocity: Number) -> Number:
     """Energy an AdvancedRobot loses when it hits a wall at this velocity: max(|v|/2 - 1, 0)."""
-    return np.maximum(abs(velocity) / 2 - 1, 0.0) if isinstance(velocity, np.ndarray) else max(
-        abs(velocity) / 2 - 1, 0.0
-    )
+    damage = abs(velocity) / 2 - 1
+    return np.maximum(damage, 0.0) if isinstance(damage, np.ndarray) else max(damage, 0.0)
 
 
 def clamp_bullet_power(power: Number, energy: Number) -> Number:
@@ -156,10 +154,8 @@ def new_velocity(velocity: float, distance: float, max_velocity: float = MAX_VEL
     """Velocity after one turn of driving toward a signed remaining distance (Robocode 1.9 movement rules)."""
     if distance < 0:
         return -new_velocity(-velocity, -distance, max_velocity)
-    if distance >= 20.0:
-        goal = max_velocity  # max_velocity_for_distance(d) >= 8 from d = 20 on, and the cap is at most 8
-    else:
-        goal = min(max_velocity_for_distance(distance), max_velocity)
+    # max_velocity_for_distance(d) >= 8 from d = 20 on, and the cap is at most 8
+    goal = max_velocity if distance >= 20.0 else min(max_velocity_for_distance(distance), max_velocity)
     if velocity >= 0:
         return max(velocity - DECELERATION, min(goal, velocity + ACCELERATION))
     return max(velocity - ACCELERATION, min(goal, velocity + _max_decel(-velocity)))

@@ -69,7 +69,8 @@ def test_turn_gun_right_360_takes_19_turns():
 
 def test_spinbot_turn_rate_uses_the_previous_velocity():
     snaps = run_turns([Spin, Duck], [(300, 300, 90), (700, 500, 0)], 10)
-    deltas = [round(math.degrees(b.robots[0].heading - a.robots[0].heading), 6) for a, b in zip(snaps, snaps[1:])]
+    headings = [s.robots[0].heading for s in snaps]
+    deltas = [round(math.degrees(b - a), 6) for a, b in zip(headings, headings[1:], strict=False)]
     assert deltas[:7] == [10.0, 9.25, 8.5, 7.75, 7.0, 6.25, 6.25]
 
 

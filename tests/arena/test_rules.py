@@ -60,7 +60,8 @@ def test_turn_rates():
 
 
 @pytest.mark.parametrize(("power", "damage", "speed", "heat"),
-                         [(0.1, 0.4, 19.7, 1.02), (1.0, 4.0, 17.0, 1.2), (2.0, 10.0, 14.0, 1.4), (3.0, 16.0, 11.0, 1.6)])
+                         [(0.1, 0.4, 19.7, 1.02), (1.0, 4.0, 17.0, 1.2), (2.0, 10.0, 14.0, 1.4),
+                          (3.0, 16.0, 11.0, 1.6)])
 def test_bullet_numbers(power, damage, speed, heat):
     assert rules.bullet_damage(power) == pytest.approx(damage)
     assert rules.bullet_speed(power) == pytest.approx(speed)
