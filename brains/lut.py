@@ -32,6 +32,9 @@ class TabularSettings:
     """Discount gamma per decision (one held action)."""
     initial_value: float = 0.0
     """Value every cell starts with."""
+    average_first_visits: bool = True
+    """Step size max(learning_rate, 1/n) on a cell's n-th update: a rarely visited cell holds the average of
+    its few targets instead of a value shrunk towards ``initial_value`` (False: the constant step size)."""
 
     def __post_init__(self) -> None:
         if self.algorithm not in ("q-learning", "sarsa"):
@@ -88,8 +91,11 @@ class LookupTableBrain:
             else:
                 target += self.settings.discount * row.max()
         error = float(target - self.q[s, a])
-        self.q[s, a] += self.settings.learning_rate * error
         self.visits[s, a] += 1
+        step = self.settings.learning_rate
+        if self.settings.average_first_visits:
+            step = max(step, 1.0 / self.visits[s, a])
+        self.q[s, a] += step * error
         return error
 
     @property

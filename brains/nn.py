@@ -12,8 +12,6 @@ from __future__ import annotations
 
 import copy
 import json
-import pickle
-import zipfile
 from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Literal
@@ -288,7 +286,7 @@ class QNetworkBrain:
             raise BrainFileError(f"no model file at {path}")
         try:
             data = torch.load(path, map_location="cpu", weights_only=True)
-        except (pickle.UnpicklingError, RuntimeError, EOFError, zipfile.BadZipFile, ValueError) as exc:
+        except Exception as exc:  # noqa: BLE001 - torch raises many kinds for a file that is not a model
             first = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
             raise BrainFileError(f"{path} is not a tankarena model (.pt) that loads safely: {first}"
                                  ) from None

@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import asdict, dataclass, replace
+from typing import Literal
 
 import numpy as np
 import torch
@@ -41,8 +42,16 @@ class PretrainSettings:
     """Cells per SGD step."""
     min_visits: int = 1
     """Only cells the table updated at least this often are data (unvisited cells hold no knowledge)."""
+    weighting: Literal["visits", "uniform"] = "visits"
+    """Weigh each cell's squared error by its visit count (a cell's value is an average of that many noisy
+    targets, so its noise shrinks with visits), or every cell the same as the study did. RMS errors are
+    reported with the same weights."""
     seed: int = 0
     """Seed of the folds, the initial weights and the batch order."""
+    standardise: bool = True
+    """Fit standardised inputs and targets (zero mean, unit spread), which SGD handles far better than the
+    study's raw scales; the scaling is folded into the final weights, so the network still takes the study's
+    inputs and gives Q-values, and every RMS is reported in Q units. False: fit the raw scales."""
 
     def __post_init__(self) -> None:
         if self.folds < 2:
@@ -91,11 +100,12 @@ class TableData:
     targets: np.ndarray
     """``(n, n_outputs)`` float32."""
     mask: np.ndarray
-    """``(n, n_outputs)`` float32, 1 where the target is data."""
+    """``(n, n_outputs)`` float32: the weight of each target (0 where it is not data)."""
 
 
-def table_data(table: LookupTableBrain, settings: NetSettings, min_visits: int = 1) -> TableData:
-    """The visited cells of ``table`` shaped for ``settings.head``."""
+def table_data(table: LookupTableBrain, settings: NetSettings, min_visits: int = 1,
+               weighting: str = "visits") -> TableData:
+    """The visited cells of ``table`` shaped for ``settings.head``, weighted by visits or uniformly."""
     probe = QNetworkBrain(table.layout, table.n_actions, replace(settings, hidden=(1,)))
     states = probe.encode(table.layout.centres())
     visited = table.visits >= min_visits
@@ -104,12 +114,16 @@ def table_data(table: LookupTableBrain, settings: NetSettings, min_visits: int =
         codes = probe.net.action_codes.numpy()[actions]
         inputs = np.concatenate([states[rows], codes], axis=1)
         targets = table.q[rows, actions][:, None]
-        mask = np.ones_like(targets)
+        mask = table.visits[rows, actions][:, None].astype(np.float64)
     else:
         rows = np.flatnonzero(visited.any(axis=1))
         inputs = states[rows]
         targets = table.q[rows]
-        mask = visited[rows].astype(np.float64)
+        mask = table.visits[rows] * visited[rows]
+    if weighting == "uniform":
+        mask = (mask > 0).astype(np.float64)
+    elif weighting != "visits":
+        raise ValueError(f"weighting is 'visits' or 'uniform', not {weighting!r}")
     return TableData(inputs.astype(np.float32), targets.astype(np.float32), mask.astype(np.float32))
 
 
@@ -148,9 +162,9 @@ class _NetGrid:
 
     def step(self, x: torch.Tensor, y: torch.Tensor, m: torch.Tensor, lr: torch.Tensor,
              momentum: torch.Tensor) -> None:
-        """One SGD-with-momentum step of every network on its own batch (loss: half the masked MSE)."""
-        errors = (self.forward(x) - y) * m
-        loss = (0.5 * (errors**2).sum(dim=(1, 2)) / m.sum(dim=(1, 2)).clamp(min=1.0)).sum()
+        """One SGD-with-momentum step of every network on its own batch (loss: half the weighted MSE)."""
+        squared = m * (self.forward(x) - y) ** 2
+        loss = (0.5 * squared.sum(dim=(1, 2)) / m.sum(dim=(1, 2)).clamp(min=1e-9)).sum()
         grads = torch.autograd.grad(loss, self.params)
         with torch.no_grad():
             shape = (-1, 1, 1)
@@ -168,8 +182,8 @@ class _NetGrid:
             for start in range(0, len(self.w1), chunk):
                 groups = slice(start, start + chunk)
                 weights = m[groups]
-                errors = (self.forward(x.expand(weights.shape[0], -1, -1), groups) - y) * weights
-                out.append(((errors**2).sum(dim=(1, 2)) / weights.sum(dim=(1, 2)).clamp(min=1.0)).sqrt())
+                squared = weights * (self.forward(x.expand(weights.shape[0], -1, -1), groups) - y) ** 2
+                out.append((squared.sum(dim=(1, 2)) / weights.sum(dim=(1, 2)).clamp(min=1e-9)).sqrt())
         return torch.cat(out)
 
 
@@ -200,11 +214,13 @@ def cross_validate(table: LookupTableBrain, settings: NetSettings | None = None,
     """
     settings = settings or NetSettings()
     pretrain = pretrain or PretrainSettings()
-    data = table_data(table, settings, pretrain.min_visits)
+    data = table_data(table, settings, pretrain.min_visits, pretrain.weighting)
     n = len(data.inputs)
     if n < 2 * pretrain.folds:
         raise ValueError(f"the table has only {n} visited cells; {pretrain.folds}-fold cross-validation "
                          f"needs at least {2 * pretrain.folds}: train the table for more rounds")
+    shift, spread, target_shift, target_spread = _scales(data, pretrain.standardise)
+    data = TableData((data.inputs - shift) / spread, (data.targets - target_shift) / target_spread, data.mask)
     rng = np.random.default_rng(pretrain.seed)
     generator = torch.Generator().manual_seed(pretrain.seed)
     folds = np.array_split(rng.permutation(n), pretrain.folds)
@@ -219,8 +235,8 @@ def cross_validate(table: LookupTableBrain, settings: NetSettings | None = None,
     in_train = torch.zeros(len(entries), n, 1)
     for g, rows in enumerate(train_rows):
         in_train[g, rows] = 1.0
-    train_rms = grid.rms(x, y, m * in_train).numpy()
-    validation_rms = grid.rms(x, y, m * (1.0 - in_train)).numpy()
+    train_rms = grid.rms(x, y, m * in_train).numpy() * target_spread
+    validation_rms = grid.rms(x, y, m * (1.0 - in_train)).numpy() * target_spread
     rows = []
     for i, (h, lr, mom) in enumerate(grid_settings):
         span = slice(i * pretrain.folds, (i + 1) * pretrain.folds)
@@ -232,26 +248,46 @@ def cross_validate(table: LookupTableBrain, settings: NetSettings | None = None,
 
     final = _train_grid(data, [np.arange(n)], [chosen.hidden], [chosen.learning_rate], [chosen.momentum],
                         settings, pretrain, generator, rng)
-    final_rms = float(final.rms(x, y, m.unsqueeze(0))[0])
+    final_rms = float(final.rms(x, y, m.unsqueeze(0))[0]) * target_spread
     brain = QNetworkBrain(table.layout, table.n_actions,
                           replace(settings, hidden=(chosen.hidden,), learning_rate=chosen.learning_rate,
                                   momentum=chosen.momentum, optimizer="sgd"), seed=pretrain.seed)
-    _copy_weights(final, chosen.hidden, brain)
+    _copy_weights(final, chosen.hidden, brain, shift, spread, target_shift, target_spread)
     result = PretrainResult(tuple(rows), chosen, final_rms, n)
     brain.pretraining = result.to_dict()
     return brain, result
 
 
-def _copy_weights(grid: _NetGrid, hidden: int, brain: QNetworkBrain) -> None:
-    """Put the grid's only network into the brain's ``QNetwork`` (whatever its head)."""
+def _scales(data: TableData, standardise: bool) -> tuple[np.ndarray, np.ndarray, float, float]:
+    """Input shift and spread per column, target shift and spread (all targets together); identity if not
+    ``standardise``."""
+    columns = data.inputs.shape[1]
+    if not standardise:
+        return np.zeros(columns, np.float32), np.ones(columns, np.float32), 0.0, 1.0
+    spread = data.inputs.std(axis=0)
+    spread[spread == 0] = 1.0
+    targets = data.targets[data.mask > 0]
+    target_spread = float(targets.std()) or 1.0
+    return (data.inputs.mean(axis=0).astype(np.float32), spread.astype(np.float32), float(targets.mean()),
+            target_spread)
+
+
+def _copy_weights(grid: _NetGrid, hidden: int, brain: QNetworkBrain, shift: np.ndarray, spread: np.ndarray,
+                  target_shift: float, target_spread: float) -> None:
+    """Put the grid's only network into the brain's ``QNetwork`` (any head), folding the scaling in:
+    ``((x - shift) / spread) W1 + b1 = x (W1 / spread) + (b1 - (shift / spread) W1)``, and the output times
+    ``target_spread`` plus ``target_shift``."""
     widest = grid.hidden_mask.shape[1] // len(brain.net.nets)
+    inv = torch.from_numpy(1.0 / spread).unsqueeze(1)
+    offset = torch.from_numpy(shift / spread).unsqueeze(0)
     with torch.no_grad():
         for b, net in enumerate(brain.net.nets):
             units = slice(b * widest, b * widest + hidden)
             outputs = slice(b, b + 1) if brain.settings.head == "net-per-action" else slice(None)
             first, last = net[0], net[2]
-            first.weight.copy_(grid.w1[0, :, units].T)
-            first.bias.copy_(grid.b1[0, 0, units])
-            last.weight.copy_(grid.w2[0, units, outputs].T)
-            last.bias.copy_(grid.b2[0, 0, outputs])
+            w1 = grid.w1[0, :, units]
+            first.weight.copy_((w1 * inv).T)
+            first.bias.copy_(grid.b1[0, 0, units] - (offset @ w1)[0])
+            last.weight.copy_(grid.w2[0, units, outputs].T * target_spread)
+            last.bias.copy_(grid.b2[0, 0, outputs] * target_spread + target_shift)
     brain.sync_target()

@@ -4,7 +4,7 @@
 with an epsilon schedule, a per-round metrics file and a checkpoint (the brain's own file) every few rounds; a
 run that stopped resumes from its last checkpoint. :func:`train_lut` does it for a new table. The network's
 loop (pretraining on a table, then the same online refinement) is :func:`train_nn`. :func:`evaluate` plays
-greedy rounds with fixed seeds and reports the win rate with a 95% Wilson interval.
+greedy rounds with fixed seeds (``tournaments.stats.wilson_interval`` gives the 95% interval of its win rate).
 
 Rounds are played in chunks of ``checkpoint_every``; chunk ``i`` of a run seeded ``s`` plays a battle seeded
 from ``(s, i)`` and gives the brain a generator seeded the same way, so a resumed run plays exactly the rounds
@@ -14,7 +14,6 @@ the uninterrupted run would have played.
 from __future__ import annotations
 
 import csv
-import math
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field, replace
@@ -113,7 +112,7 @@ def _metrics_writer(path: Path | None, first_round: int) -> tuple[Callable[[dict
     if first_round > 0 and path.is_file():
         with path.open(newline="") as f:
             kept = [row for row in csv.DictReader(f) if int(row["round"]) < first_round]
-    handle = path.open("w", newline="")
+    handle = path.open("w", newline="", buffering=1)  # a row per line: a crash loses no finished round
     writer = csv.DictWriter(handle, fieldnames=METRIC_FIELDS)
     writer.writeheader()
     writer.writerows(kept)
@@ -141,7 +140,8 @@ def train_online(brain: Brain, settings: TrainSettings, out: Path, metrics: Path
         raise BrainFileError(f"{out} was trained with the pilot settings {brain.training['pilot']}; "
                              f"resume it with the same settings, not {pilot}")
     brain.training.update({"opponent": opponent_name(settings.opponent), "seed": settings.seed,
-                           "rounds": settings.rounds, "pilot": pilot})
+                           "rounds": settings.rounds, "pilot": pilot,
+                           "metrics": None if metrics is None else str(metrics)})
     write_row, close = _metrics_writer(metrics, first)
     controller = BrainController(brain, settings.pilot, learn=True, explore=True,
                                  tracked_pair=settings.tracked_pair)
@@ -250,22 +250,6 @@ class Evaluation:
     def win_rate(self) -> float:
         """Share of rounds won."""
         return self.wins / self.rounds
-
-    @property
-    def interval(self) -> tuple[float, float]:
-        """95% Wilson score interval of the win rate."""
-        return wilson_interval(self.wins, self.rounds)
-
-
-def wilson_interval(successes: int, trials: int, z: float = 1.959963984540054) -> tuple[float, float]:
-    """The Wilson score interval of a binomial proportion (95% by default)."""
-    if trials <= 0:
-        return (0.0, 1.0)
-    p = successes / trials
-    denominator = 1 + z * z / trials
-    centre = (p + z * z / (2 * trials)) / denominator
-    half = z * math.sqrt(p * (1 - p) / trials + z * z / (4 * trials * trials)) / denominator
-    return (max(0.0, centre - half), min(1.0, centre + half))
 
 
 def evaluate(brain: Brain, opponent: Opponent, rounds: int, seed: int, name: str | None = None,

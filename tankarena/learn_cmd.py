@@ -1,0 +1,325 @@
+"""``tankarena train lut|nn`` and ``tankarena compare``: the LUT vs NN study from the command line.
+
+Shell::
+
+    tankarena train lut --opponent SmoothSpinBot --rounds 4000 --seed 1 --out table.npz
+    tankarena train nn --from-lut table.npz --opponent SmoothSpinBot --rounds 1000 --out model.pt
+    tankarena compare lut:table.npz nn:model.pt --opponent SmoothSpinBot --rounds 1000 --report study
+"""
+
+from __future__ import annotations
+
+import shlex
+import sys
+import time
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
+from pathlib import Path
+from typing import Annotated
+
+import typer
+
+train_app = typer.Typer(help="Train learning bots: a look-up table, then a network pretrained on it.",
+                        no_args_is_help=True)
+
+Opponent = Annotated[str, typer.Option(help="The bot to train against: a built-in name or a bot spec.")]
+Seed = Annotated[int, typer.Option(help="Seed of the battles and of exploration (same seed, same run).")]
+EpsilonStart = Annotated[float, typer.Option(help="Exploration rate of the first round.")]
+EpsilonEnd = Annotated[float, typer.Option(help="Exploration rate after the decay.")]
+DecayFraction = Annotated[float, typer.Option(help="Share of the rounds over which epsilon decays linearly.")]
+Discount = Annotated[float, typer.Option(help="Discount per decision (one held action).")]
+MaxTurns = Annotated[int, typer.Option(help="Cut a training round off after this many turns (0: never).")]
+CheckpointEvery = Annotated[int, typer.Option(help="Save the brain every this many rounds (resume point).")]
+Resume = Annotated[bool, typer.Option(help="Continue the run whose checkpoint is at --out.")]
+
+
+def register(app: typer.Typer) -> None:
+    """Add ``train`` and ``compare`` to the ``tankarena`` app."""
+    app.add_typer(train_app, name="train")
+    app.command()(compare)
+
+
+def _fail(message: str) -> None:
+    from tankarena.cli import fail
+
+    fail(message)
+
+
+def _floats(text: str, what: str) -> tuple[float, ...]:
+    try:
+        values = tuple(float(v) for v in text.split(",") if v.strip())
+    except ValueError:
+        _fail(f"{what} is a comma-separated list of numbers, like 0.01,0.03, not {text!r}")
+    if not values:
+        _fail(f"give at least one {what}")
+    return values
+
+
+def _sizes(text: str) -> tuple[int, ...]:
+    """'4-25' or '4,8,16' as hidden sizes."""
+    try:
+        if "-" in text:
+            low, high = (int(v) for v in text.split("-", 1))
+            return tuple(range(low, high + 1))
+        return tuple(int(v) for v in text.split(",") if v.strip())
+    except ValueError:
+        _fail(f"hidden sizes are a range like 4-25 or a list like 4,8,16, not {text!r}")
+    return ()
+
+
+def _check_opponent(opponent: str) -> None:
+    from bots.loader import BotLoadError, load_bot_class
+
+    try:
+        load_bot_class(opponent)
+    except BotLoadError as exc:
+        _fail(str(exc))
+
+
+@contextmanager
+def _progress(label: str, total: int, first: int) -> Iterator[Callable[[dict], None]]:
+    """A per-round callback: a progress bar on a terminal, a line every 10% otherwise."""
+    if sys.stderr.isatty():
+        from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
+
+        columns = (TextColumn(label), BarColumn(), MofNCompleteColumn(), TimeRemainingColumn(),
+                   TextColumn("{task.fields[info]}"))
+        with Progress(*columns, transient=True) as progress:
+            task = progress.add_task(label, total=total, completed=first, info="")
+
+            def advance(row: dict) -> None:
+                info = (f"eps {row['epsilon']:.3f}  reward {row['reward']:+.0f}  "
+                        f"states {row['states_visited']}")
+                progress.update(task, advance=1, info=info)
+
+            yield advance
+        return
+    step = max(total // 10, 1)
+
+    def report(row: dict) -> None:
+        done = row["round"] + 1
+        if done % step == 0 or done == total:
+            typer.echo(f"{label}: {done}/{total} rounds, epsilon {row['epsilon']:.3f}, "
+                       f"{row['seconds']:.0f} s", err=True)
+
+    yield report
+
+
+def _pilot(turns_per_action: int, win_reward: float, death_reward: float):  # noqa: ANN202 - lazy import
+    from dataclasses import replace
+
+    from brains.pilot import PILOT_REWARD, PilotSettings
+
+    try:
+        return PilotSettings(turns_per_action, replace(PILOT_REWARD, win=win_reward, death=death_reward))
+    except ValueError as exc:
+        _fail(str(exc))
+
+
+def _summary(what: str, out: Path, metrics: Path, rounds: int, first: int, seconds: float) -> None:
+    played = rounds - first
+    rate = f"{played / seconds:.1f} rounds/s" if played and seconds > 0 else "nothing to do"
+    typer.echo(f"{what}: {out} ({rounds} rounds; {played} played in {seconds:.0f} s, {rate}); "
+               f"metrics {metrics}", err=True)
+
+
+@train_app.command("lut")
+def train_lut(
+    opponent: Opponent = "SmoothSpinBot",
+    rounds: Annotated[int, typer.Option("--rounds", "-r", help="Training rounds in total.")] = 4000,
+    seed: Seed = 0,
+    out: Annotated[Path, typer.Option(help="The table (.npz), saved at checkpoints.")] = Path("table.npz"),
+    metrics: Annotated[Path | None, typer.Option(
+        help="Per-round metrics CSV [default: --out with .csv]", show_default=False)] = None,
+    checkpoint_every: CheckpointEvery = 250,
+    resume: Resume = False,
+    algorithm: Annotated[str, typer.Option(help="q-learning or sarsa.")] = "q-learning",
+    learning_rate: Annotated[float, typer.Option(help="Step size alpha.")] = 0.1,
+    discount: Discount = 0.9,
+    epsilon_start: EpsilonStart = 0.9,
+    epsilon_end: EpsilonEnd = 0.05,
+    decay_fraction: DecayFraction = 0.8,
+    turns_per_action: Annotated[int, typer.Option(help="Turns each macro action is held.")] = 10,
+    win_reward: Annotated[float, typer.Option(help="Terminal reward for winning a round.")] = 10.0,
+    death_reward: Annotated[float, typer.Option(help="Terminal reward for dying.")] = -10.0,
+    max_turns: MaxTurns = 2000,
+) -> None:
+    """Train the study's look-up table with Q-learning (or SARSA) against an opponent."""
+    from brains.base import BrainFileError
+    from brains.lut import LookupTableBrain, TabularSettings
+    from brains.train import Exploration, TrainSettings
+    from brains.train import train_lut as run
+
+    _check_opponent(opponent)
+    metrics = metrics or out.with_suffix(".csv")
+    try:
+        tabular = TabularSettings(algorithm, learning_rate, discount)  # type: ignore[arg-type]
+        exploration = Exploration(epsilon_start, epsilon_end, decay_fraction)
+        settings = TrainSettings(opponent, rounds, seed, exploration,
+                                 _pilot(turns_per_action, win_reward, death_reward), max_turns or None,
+                                 checkpoint_every)
+        first = LookupTableBrain.load(out).rounds_trained if resume and out.is_file() else 0
+    except (ValueError, BrainFileError) as exc:
+        _fail(str(exc))
+    started = time.perf_counter()
+    try:
+        with _progress("train lut", rounds, first) as on_round:
+            run(settings, out, tabular, metrics, resume=resume, on_round=on_round)
+    except (ValueError, BrainFileError) as exc:
+        _fail(str(exc))
+    except KeyboardInterrupt:
+        typer.echo(f"\ninterrupted: continue from the last checkpoint with --resume --out {out}", err=True)
+        raise typer.Exit(130) from None
+    _summary("table", out, metrics, rounds, first, time.perf_counter() - started)
+
+
+@train_app.command("nn")
+def train_nn(
+    from_lut: Annotated[Path, typer.Option(help="The trained table (.npz) to pretrain on.")],
+    opponent: Opponent = "SmoothSpinBot",
+    rounds: Annotated[int, typer.Option("--rounds", "-r", help="Online refinement rounds in total.")] = 1000,
+    seed: Seed = 0,
+    out: Annotated[Path, typer.Option(help="The model (.pt), saved at every checkpoint.")] = Path("model.pt"),
+    metrics: Annotated[Path | None, typer.Option(
+        help="Per-round metrics CSV [default: --out with .csv]", show_default=False)] = None,
+    cv_table: Annotated[Path | None, typer.Option(
+        help="Cross-validation rows CSV [default: --out with .cv.csv]", show_default=False)] = None,
+    checkpoint_every: CheckpointEvery = 250,
+    resume: Resume = False,
+    folds: Annotated[int, typer.Option(help="k of the k-fold cross-validation.")] = 2,
+    hidden_sizes: Annotated[str, typer.Option(help="Hidden sizes to try: 4-25 or 4,8,16.")] = "4-25",
+    learning_rates: Annotated[str, typer.Option(help="Step sizes to cross-validate.")] = "0.003,0.01,0.03",
+    momenta: Annotated[str, typer.Option(help="Momenta to cross-validate.")] = "0,0.5,0.9",
+    epochs: Annotated[int, typer.Option(help="Pretraining passes over the training folds.")] = 100,
+    activation: Annotated[str, typer.Option(
+        help="bipolar-sigmoid, tanh, sigmoid or relu.")] = "bipolar-sigmoid",
+    head: Annotated[str, typer.Option(help="action-input, action-outputs, net-per-action.")] = "action-input",
+    action_encoding: Annotated[str, typer.Option(help="scalar (1..4) or one-hot (action-input).")] = "scalar",
+    replay: Annotated[int, typer.Option(help="Experience replay size online (0: none, as the study).")] = 0,
+    batch_size: Annotated[int, typer.Option(help="Replay batch size.")] = 32,
+    target_sync: Annotated[int, typer.Option(help="Target network sync period in updates (0: none).")] = 0,
+    adam: Annotated[bool, typer.Option(help="Refine with Adam instead of SGD with momentum.")] = False,
+    refine_learning_rate: Annotated[float | None, typer.Option(
+        help="Online step size [default: the cross-validated one]", show_default=False)] = None,
+    discount: Discount = 0.9,
+    epsilon_start: EpsilonStart = 0.2,
+    epsilon_end: EpsilonEnd = 0.05,
+    decay_fraction: DecayFraction = 0.8,
+    max_turns: MaxTurns = 2000,
+) -> None:
+    """Pretrain a Q-network on a table (k-fold cross-validation), then refine it online against an opponent.
+
+    The network flies the same pilot (held turns, rewards, gun rule) the table was trained with.
+    """
+    import torch
+
+    from brains.base import BrainFileError
+    from brains.lut import LookupTableBrain
+    from brains.nn import NetSettings, QNetworkBrain
+    from brains.pretrain import PretrainSettings
+    from brains.specs import trained_pilot
+    from brains.train import Exploration, TrainSettings
+    from brains.train import train_nn as run
+
+    torch.set_num_threads(1)  # the nets are tiny: one thread is faster, and the machine is shared
+    _check_opponent(opponent)
+    metrics = metrics or out.with_suffix(".csv")
+    cv_table = cv_table or out.with_suffix(".cv.csv")
+    try:
+        table = LookupTableBrain.load(from_lut)
+        net = NetSettings(activation=activation, head=head, action_encoding=action_encoding,  # type: ignore[arg-type]
+                          optimizer="adam" if adam else "sgd", discount=discount, replay_size=replay,
+                          batch_size=batch_size, target_sync=target_sync)
+        pretrain = PretrainSettings(folds, _sizes(hidden_sizes), _floats(learning_rates, "learning rate"),
+                                    _floats(momenta, "momentum"), epochs)
+        exploration = Exploration(epsilon_start, epsilon_end, decay_fraction)
+        settings = TrainSettings(opponent, rounds, seed, exploration, trained_pilot(table), max_turns or None,
+                                 checkpoint_every)
+        first = QNetworkBrain.load(out).rounds_trained if resume and out.is_file() else 0
+    except (ValueError, BrainFileError) as exc:
+        _fail(str(exc))
+    started = time.perf_counter()
+    try:
+        if first == 0:
+            grid = len(pretrain.hidden_sizes) * len(pretrain.learning_rates) * len(pretrain.momenta)
+            typer.echo(f"pretraining on {from_lut}: {grid} settings x {folds} folds", err=True)
+        with _progress("train nn", rounds, first) as on_round:
+            _, result = run(settings, from_lut, out, net, pretrain, refine_learning_rate, metrics, cv_table,
+                            resume=resume, on_round=on_round)
+    except (ValueError, BrainFileError) as exc:
+        _fail(str(exc))
+    except KeyboardInterrupt:
+        typer.echo(f"\ninterrupted: continue from the last checkpoint with --resume --out {out}", err=True)
+        raise typer.Exit(130) from None
+    if result is not None:
+        c = result.chosen
+        typer.echo(f"cross-validation: {c.hidden} hidden neurons, step size {c.learning_rate:g}, momentum "
+                   f"{c.momentum:g}: training RMS {c.train_rms:.3f}, validation RMS {c.validation_rms:.3f} "
+                   f"(all rows in {cv_table})", err=True)
+    _summary("model", out, metrics, rounds, first, time.perf_counter() - started)
+
+
+def compare(
+    specs: Annotated[list[str], typer.Argument(help="Learned bots: lut:path/table.npz, nn:path/model.pt.")],
+    opponent: Annotated[str, typer.Option(help="The bot every learner plays against.")] = "SmoothSpinBot",
+    rounds: Annotated[int, typer.Option("--rounds", "-r", help="Greedy rounds per learner.")] = 1000,
+    seed: Annotated[int, typer.Option(help="Seed of the evaluation battles (same for each learner).")] = 0,
+    report: Annotated[Path | None, typer.Option(
+        help="Write report.md and the study's plots into this directory.")] = None,
+    baseline: Annotated[bool, typer.Option(
+        help="Also evaluate an untrained table (greedy: always circle clockwise).")] = True,
+) -> None:
+    """Compare learned bots against one opponent: greedy win rates with 95% Wilson intervals."""
+    import torch
+
+    from brains.base import BrainFileError
+    from brains.lut import LookupTableBrain
+    from brains.pilot import STUDY_LAYOUT
+    from brains.specs import load_brain, spec_name, trained_pilot
+    from brains.train import evaluate
+    from tournaments.stats import wilson_interval
+
+    torch.set_num_threads(1)
+    _check_opponent(opponent)
+    try:
+        brains = [(spec_name(spec), spec, load_brain(spec)) for spec in specs]
+    except (ValueError, BrainFileError) as exc:
+        _fail(str(exc))
+    if baseline:
+        untrained = LookupTableBrain(STUDY_LAYOUT, 4)
+        untrained.training = dict(brains[0][2].training) if brains else {}
+        brains.append(("untrained", "(an all-zero table)", untrained))
+    from brains.report import ComparisonRow
+
+    rows = []
+    for label, spec, brain in brains:
+        evaluation = evaluate(brain, opponent, rounds, seed, name=label, pilot=trained_pilot(brain))
+        low, high = wilson_interval(evaluation.wins, evaluation.rounds)
+        rows.append(ComparisonRow(label, spec, rounds, evaluation.wins, (low, high), evaluation.mean_reward,
+                                  evaluation.mean_turns, rounds / evaluation.seconds))
+        typer.echo(f"{label:<16} {evaluation.wins:>5}/{rounds} won  {evaluation.win_rate:6.1%}  "
+                   f"95% CI [{low:.1%}, {high:.1%}]  mean reward {evaluation.mean_reward:+7.1f}  "
+                   f"{rounds / evaluation.seconds:5.1f} rounds/s")
+    if report is not None:
+        path = _write_report(report, rows, brains, opponent, rounds, seed)
+        typer.echo(f"report: {path}", err=True)
+
+
+def _write_report(directory: Path, rows: list, brains: list, opponent: str, rounds: int, seed: int) -> Path:
+    from brains.report import LearnerHistory, read_metrics, write_report
+
+    histories = []
+    for label, spec, brain in brains:
+        if label == "untrained":
+            continue
+        metrics_path = brain.training.get("metrics")
+        path = Path(metrics_path) if metrics_path else Path(spec.partition(":")[2]).with_suffix(".csv")
+        pretraining = getattr(brain, "pretraining", {}) or {}
+        histories.append(LearnerHistory(label, read_metrics(path), pretraining.get("rows", []),
+                                        pretraining.get("chosen")))
+    command = "tankarena " + " ".join(shlex.quote(arg) for arg in sys.argv[1:])
+    notes = [f"Greedy policies (no exploration, no learning), {rounds} rounds each against {opponent}, "
+             f"one battle seeded {seed} per learner. A win is the learner's WinEvent; intervals are 95% "
+             "Wilson score intervals.",
+             "Each learner's training is in its metrics file (a row per round); the plots come from them."]
+    return write_report(directory, f"Learning bots against {opponent}", rows, histories, command, notes)

@@ -1,0 +1,53 @@
+"""``tankarena train lut|nn`` and ``tankarena compare`` through typer's CliRunner, on tiny runs."""
+
+from __future__ import annotations
+
+from typer.testing import CliRunner
+
+from brains.lut import LookupTableBrain
+from brains.nn import QNetworkBrain
+from tankarena.cli import app
+
+runner = CliRunner()
+FAST = ["--opponent", "SittingDuck", "--max-turns", "400", "--checkpoint-every", "3"]
+
+
+def test_train_resume_pretrain_refine_and_compare(tmp_path) -> None:
+    table, model, report = tmp_path / "t.npz", tmp_path / "m.pt", tmp_path / "report"
+    result = runner.invoke(app, ["train", "lut", "--rounds", "4", "--seed", "1", "--out", str(table), *FAST])
+    assert result.exit_code == 0, result.output
+    result = runner.invoke(app, ["train", "lut", "--rounds", "6", "--seed", "1", "--out", str(table), "--resume",
+                                 *FAST])
+    assert result.exit_code == 0, result.output
+    assert LookupTableBrain.load(table).rounds_trained == 6
+    assert len((tmp_path / "t.csv").read_text().splitlines()) == 7
+
+    result = runner.invoke(app, ["train", "nn", "--from-lut", str(table), "--rounds", "3", "--out", str(model),
+                                 "--hidden-sizes", "4-5", "--learning-rates", "0.01", "--momenta", "0.9",
+                                 "--epochs", "2", *FAST])
+    assert result.exit_code == 0, result.output
+    assert "cross-validation: " in result.output
+    brain = QNetworkBrain.load(model)
+    assert brain.rounds_trained == 3 and len(brain.pretraining["rows"]) == 2
+    assert (tmp_path / "m.cv.csv").read_text().startswith("hidden,learning_rate,momentum")
+
+    result = runner.invoke(app, ["compare", f"lut:{table}", f"nn:{model}", "--opponent", "SittingDuck",
+                                 "--rounds", "3", "--seed", "2", "--report", str(report)])
+    assert result.exit_code == 0, result.output
+    assert "lut:t" in result.output and "nn:m" in result.output and "untrained" in result.output
+    text = (report / "report.md").read_text()
+    assert "95% Wilson interval" in text and "cumulative_reward.png" in text and "cv_rms_" in text
+    assert {p.name for p in report.glob("*.png")} >= {"cumulative_reward.png", "win_rate.png", "td_error.png"}
+
+
+def test_errors_for_people(tmp_path) -> None:
+    result = runner.invoke(app, ["train", "lut", "--rounds", "2", "--opponent", "NoSuchBot",
+                                 "--out", str(tmp_path / "t.npz")])
+    assert result.exit_code == 2 and "unknown bot 'NoSuchBot'" in result.output
+    result = runner.invoke(app, ["train", "nn", "--from-lut", str(tmp_path / "missing.npz")])
+    assert result.exit_code == 2 and "no table file" in result.output
+    (tmp_path / "model.pt").write_text("junk")
+    result = runner.invoke(app, ["compare", f"nn:{tmp_path / 'model.pt'}", "--rounds", "1"])
+    assert result.exit_code == 2 and "not a tankarena model" in result.output
+    result = runner.invoke(app, ["train", "lut", "--algorithm", "td-lambda", "--out", str(tmp_path / "t.npz")])
+    assert result.exit_code == 2 and "'q-learning' or 'sarsa'" in result.output

@@ -1,0 +1,64 @@
+"""Seeded small runs: the table learns, training resumes exactly, and learned bots play like any bot."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from arena import BattleSettings
+from bots import create_battle
+from brains.lut import LookupTableBrain
+from brains.pilot import STUDY_LAYOUT, PilotSettings
+from brains.specs import is_brain_spec, load_brain, load_brain_bot, spec_name
+from brains.train import Exploration, TrainSettings, evaluate, train_lut
+
+FAST = dict(max_turns_per_round=600, pilot=PilotSettings(turns_per_action=5))
+
+
+def test_a_few_hundred_rounds_of_q_learning_beat_the_untrained_table(tmp_path) -> None:
+    settings = TrainSettings(opponent="SpinBot", rounds=200, seed=4, checkpoint_every=100,
+                             exploration=Exploration(0.9, 0.05, 0.7), **FAST)
+    rows: list[dict] = []
+    trained = train_lut(settings, tmp_path / "t.npz", metrics=tmp_path / "t.csv", on_round=rows.append)
+    assert len(rows) == 200 and trained.rounds_trained == 200 and trained.states_visited > 50
+    untrained = LookupTableBrain(STUDY_LAYOUT, 4)
+    before = evaluate(untrained, "SpinBot", 25, seed=11, pilot=settings.pilot, max_turns_per_round=600)
+    after = evaluate(trained, "SpinBot", 25, seed=11, pilot=settings.pilot, max_turns_per_round=600)
+    assert after.mean_reward > before.mean_reward + 20  # fewer walls and bullets taken
+    assert after.wins >= before.wins - 1
+    early = np.mean([r["reward"] for r in rows[:50]])
+    late = np.mean([r["reward"] for r in rows[-50:]])
+    assert late > early
+
+
+def test_a_resumed_run_equals_an_uninterrupted_one(tmp_path) -> None:
+    whole = TrainSettings(opponent="SittingDuck", rounds=6, seed=2, checkpoint_every=3, **FAST)
+    one = train_lut(whole, tmp_path / "one.npz", metrics=tmp_path / "one.csv")
+
+    def crash(row: dict) -> None:
+        if row["round"] == 4:
+            raise KeyboardInterrupt
+
+    with pytest.raises(KeyboardInterrupt):
+        train_lut(whole, tmp_path / "two.npz", metrics=tmp_path / "two.csv", on_round=crash)
+    assert LookupTableBrain.load(tmp_path / "two.npz").rounds_trained == 3
+    two = train_lut(whole, tmp_path / "two.npz", metrics=tmp_path / "two.csv", resume=True)
+    assert np.array_equal(one.q, two.q) and two.rounds_trained == 6
+    lines = (tmp_path / "two.csv").read_text().splitlines()
+    assert len(lines) == 7 and lines[0].startswith("round,reward,won,turns,epsilon,states_visited")
+
+
+def test_learned_bot_specs_play_in_ordinary_battles(tmp_path) -> None:
+    brain = LookupTableBrain(STUDY_LAYOUT, 4)
+    brain.q[:, 2] = 1.0  # always towards the enemy
+    brain.training = {"pilot": PilotSettings(turns_per_action=3).to_dict()}
+    brain.save(tmp_path / "table.npz")
+    spec = f"lut:{tmp_path / 'table.npz'}"
+    assert is_brain_spec(spec) and not is_brain_spec("SpinBot") and spec_name(spec) == "lut:table"
+    bot = load_brain_bot(spec)
+    assert bot.__name__ == "lut:table" and bot.pilot_settings.turns_per_action == 3
+    results = create_battle([bot, "SittingDuck"], BattleSettings(num_rounds=2, turn_time_limit=None), seed=3).run()
+    assert not results.faults
+    assert [r.winner for r in results.rounds] == ["lut:table", "lut:table"]
+    with pytest.raises(ValueError, match="lut:path/to/table.npz"):
+        load_brain("lut:")

@@ -1,0 +1,85 @@
+"""The Q-network: heads, learning, and safe loading."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+import torch
+
+from brains.base import BrainFileError, Transition
+from brains.lut import LookupTableBrain
+from brains.nn import NetSettings, QNetworkBrain
+from brains.pilot import STUDY_LAYOUT
+
+STATE = np.array([0.3, 0.6, 250.0, 2.0])
+
+
+def test_import_arena_and_brains_do_not_import_torch() -> None:
+    code = ("import sys, arena, brains, brains.specs, brains.train, tankarena.cli; "
+            "print('torch' in sys.modules, 'matplotlib' in sys.modules)")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
+    assert out.split() == ["False", "False"]
+
+
+@pytest.mark.parametrize("settings", [
+    NetSettings(), NetSettings(head="action-outputs", activation="tanh"),
+    NetSettings(head="net-per-action", hidden=(8, 8), activation="relu", optimizer="adam"),
+    NetSettings(action_encoding="one-hot", replay_size=50, batch_size=8, target_sync=5),
+])
+def test_every_head_learns_a_constant_return(settings: NetSettings) -> None:
+    brain = QNetworkBrain(STUDY_LAYOUT, 4, settings, seed=3)
+    assert brain.q_values(STATE).shape == (4,)
+    errors = [abs(brain.learn(Transition(STATE, 1, 2.0, STATE, True))) for _ in range(300)]
+    assert errors[-1] < 0.5 * errors[0]
+    assert brain.q_values(STATE)[1] == pytest.approx(2.0, abs=0.5)
+
+
+def test_seeded_networks_are_identical() -> None:
+    a, b = QNetworkBrain(STUDY_LAYOUT, 4, seed=5), QNetworkBrain(STUDY_LAYOUT, 4, seed=5)
+    assert np.array_equal(a.q_values(STATE), b.q_values(STATE))
+    assert not np.array_equal(a.q_values(STATE), QNetworkBrain(STUDY_LAYOUT, 4, seed=6).q_values(STATE))
+
+
+def test_save_and_load_round_trip(tmp_path) -> None:
+    brain = QNetworkBrain(STUDY_LAYOUT, 4, NetSettings(hidden=(7,), head="action-outputs"), seed=2)
+    brain.learn(Transition(STATE, 0, 1.0, STATE, False))
+    brain.rounds_trained, brain.pretraining = 9, {"chosen": {"hidden": 7}}
+    brain.save(tmp_path / "m.pt")
+    loaded = QNetworkBrain.load(tmp_path / "m.pt", layout=STUDY_LAYOUT)
+    assert np.array_equal(loaded.q_values(STATE), brain.q_values(STATE))
+    assert loaded.settings == brain.settings and loaded.rounds_trained == 9
+    assert loaded.pretraining == {"chosen": {"hidden": 7}}
+
+
+def test_wrong_files_are_clear_errors(tmp_path) -> None:
+    with pytest.raises(BrainFileError, match="no model file"):
+        QNetworkBrain.load(tmp_path / "missing.pt")
+    LookupTableBrain(STUDY_LAYOUT, 4).save(tmp_path / "table.npz")
+    with pytest.raises(BrainFileError, match="not a tankarena model"):
+        QNetworkBrain.load(tmp_path / "table.npz")
+    torch.save({"weights": torch.zeros(2)}, tmp_path / "other.pt")
+    with pytest.raises(BrainFileError, match="no meta and state_dict"):
+        QNetworkBrain.load(tmp_path / "other.pt")
+
+
+class Payload:
+    """An arbitrary object: unpickling it could run code, so loading must refuse it."""
+
+
+def test_loading_never_unpickles_objects(tmp_path) -> None:
+    brain = QNetworkBrain(STUDY_LAYOUT, 4)
+    brain.save(tmp_path / "m.pt")
+    data = torch.load(tmp_path / "m.pt", weights_only=True)
+    data["extra"] = Payload()
+    torch.save(data, tmp_path / "evil.pt")
+    with pytest.raises(BrainFileError, match="loads safely"):
+        QNetworkBrain.load(tmp_path / "evil.pt")
+    bad = QNetworkBrain(STUDY_LAYOUT, 4, NetSettings(hidden=(3,)))
+    data = torch.load(tmp_path / "m.pt", weights_only=True)
+    data["state_dict"] = bad.net.state_dict()
+    torch.save(data, tmp_path / "mismatch.pt")
+    with pytest.raises(BrainFileError, match="do not fit"):
+        QNetworkBrain.load(tmp_path / "mismatch.pt")
