@@ -34,3 +34,12 @@ def test_another_seed_gives_other_results(tmp_path: Path) -> None:
     second = run_tournament(small_config("Spinner", "Turret", seed=2, rounds=3), tmp_path / "b",
                             RunOptions(backend="serial"))
     assert first.rows != second.rows
+
+
+def test_a_melee_puts_every_bot_in_every_battle(tmp_path: Path) -> None:
+    summary = run_tournament(small_config("Spinner", "Turret", "Sniper", mode="melee"), tmp_path,
+                             RunOptions(backend="serial"))
+    assert summary.played_matches == 2 and summary.played_rounds == 2
+    assert [row.rounds for row in summary.rows] == [2, 2, 2]
+    assert len(summary.cells) == 6 and all(cell.rounds == 2 for cell in summary.cells)
+    assert sum(row.wins for row in summary.rows) <= 2
