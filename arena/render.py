@@ -11,6 +11,7 @@ import math
 import os
 import time
 from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any, Protocol
 
 import numpy as np
@@ -36,6 +37,8 @@ HIT_EXPLOSION_TURNS = 17
 """Turns a bullet's hit explosion lasts (Robocode's 17 frames)."""
 DEATH_EXPLOSION_TURNS = 71
 """Turns a robot's death explosion lasts (Robocode's 71 frames)."""
+OBSTACLE_COLOR: RGB = (96, 96, 110)
+BEAM_COLOR: RGB = (230, 60, 60)
 
 
 class DrawBackend(Protocol):
@@ -257,12 +260,44 @@ def palette_colors(robots: Sequence[RobotSnapshot]) -> list[RGB]:
     return list(dict.fromkeys(colors))
 
 
-def draw_battle(backend: DrawBackend, snapshot: TurnSnapshot, deaths: Mapping[int, int]) -> None:
-    """A whole turn: ground, radar sweeps, tanks, bullets, explosions, then energy bars and names."""
+@dataclass(frozen=True, slots=True)
+class Beams:
+    """A laser fan to draw: from (x, y), tank heading in radians, beam angles in degrees from it, lengths."""
+
+    x: float
+    y: float
+    heading: float
+    angles: Sequence[float]
+    lengths: Sequence[float]
+
+
+def draw_obstacles(backend: DrawBackend, obstacles: Sequence[Sequence[Point]]) -> None:
+    """Obstacles: filled polygons, segments as thick lines."""
+    for vertices in obstacles:
+        if len(vertices) == 2:
+            backend.line(vertices[0], vertices[1], OBSTACLE_COLOR, 3.0)
+        else:
+            backend.polygon(vertices, OBSTACLE_COLOR)
+
+
+def draw_beams(backend: DrawBackend, beams: Beams) -> None:
+    """Laser beams from the tank's centre to where each one stopped."""
+    for angle, length in zip(beams.angles, beams.lengths, strict=True):
+        direction = beams.heading + math.radians(angle)
+        end = (beams.x + length * math.sin(direction), beams.y + length * math.cos(direction))
+        backend.line((beams.x, beams.y), end, BEAM_COLOR)
+
+
+def draw_battle(backend: DrawBackend, snapshot: TurnSnapshot, deaths: Mapping[int, int],
+                beams: Sequence[Beams] = ()) -> None:
+    """A whole turn: ground, obstacles, radar sweeps, laser beams, tanks, bullets, explosions, bars and names."""
     backend.fill(BACKGROUND)
+    draw_obstacles(backend, snapshot.obstacles)
     robots = snapshot.robots
     for robot in robots:
         draw_scan(backend, robot)
+    for fan in beams:
+        draw_beams(backend, fan)
     for robot in robots:
         if robot.alive:
             draw_tank(backend, robot)
@@ -321,15 +356,17 @@ class Renderer:
         rounds = f"/{self.num_rounds}" if self.num_rounds else ""
         return f"Round {snapshot.round + 1}{rounds}   Turn {snapshot.time}"
 
-    def draw_surface(self, snapshot: TurnSnapshot, deaths: Mapping[int, int] | None = None) -> pygame.Surface:
-        """Draw a turn onto :attr:`surface` (``deaths``: robot index -> turn it died, for its explosion)."""
-        draw_battle(self.backend, snapshot, deaths or {})
+    def draw_surface(self, snapshot: TurnSnapshot, deaths: Mapping[int, int] | None = None,
+                     beams: Sequence[Beams] = ()) -> pygame.Surface:
+        """Draw a turn onto :attr:`surface` (``deaths``: robot index -> turn it died; ``beams``: laser fans)."""
+        draw_battle(self.backend, snapshot, deaths or {}, beams)
         self.backend.text((6, self.height - 6), self.heading(snapshot), TEXT_COLOR, 18, anchor="topleft")
         return self.surface
 
-    def draw(self, snapshot: TurnSnapshot, deaths: Mapping[int, int] | None = None) -> np.ndarray:
+    def draw(self, snapshot: TurnSnapshot, deaths: Mapping[int, int] | None = None,
+             beams: Sequence[Beams] = ()) -> np.ndarray:
         """A turn as an RGB array of shape (height, width, 3), dtype uint8."""
-        surface = self.draw_surface(snapshot, deaths)
+        surface = self.draw_surface(snapshot, deaths, beams)
         pg = self.backend.pg
         return np.frombuffer(pg.image.tobytes(surface, "RGB"), dtype=np.uint8).reshape(self.size[1],
                                                                                       self.size[0], 3)
