@@ -40,8 +40,9 @@ class NetSettings:
     head: Head = "action-input"
     """``action-input``: state and action in, one value out (the study's); ``action-outputs``: state in, one
     value per action out; ``net-per-action``: a separate net per action."""
-    action_encoding: Literal["scalar", "one-hot"] = "scalar"
-    """How ``action-input`` feeds the action: the study's number 1..4, or one input per action."""
+    action_encoding: Literal["scalar", "one-hot"] = "one-hot"
+    """How ``action-input`` feeds the action: one input per action, or the study's single number 1..4 (a
+    network pretrained that way barely tells the actions apart: see the README's study section)."""
     optimizer: Literal["sgd", "adam"] = "sgd"
     """SGD with momentum (the study's) or Adam."""
     learning_rate: float = 0.01

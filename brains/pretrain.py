@@ -32,11 +32,11 @@ class PretrainSettings:
     """k of the k-fold cross-validation (the study's 2)."""
     hidden_sizes: tuple[int, ...] = tuple(range(4, 26))
     """Hidden units to try (the study's 4 to 25)."""
-    learning_rates: tuple[float, ...] = (0.003, 0.01, 0.03)
+    learning_rates: tuple[float, ...] = (0.01, 0.03, 0.1)
     """Step sizes to try."""
     momenta: tuple[float, ...] = (0.0, 0.5, 0.9)
     """Momentum values to try."""
-    epochs: int = 300
+    epochs: int = 150
     """Passes over the training folds per setting."""
     batch_size: int = 32
     """Cells per SGD step."""

@@ -126,7 +126,7 @@ def _summary(what: str, out: Path, metrics: Path, rounds: int, first: int, secon
 @train_app.command("lut")
 def train_lut(
     opponent: Opponent = "SmoothSpinBot",
-    rounds: Annotated[int, typer.Option("--rounds", "-r", help="Training rounds in total.")] = 4000,
+    rounds: Annotated[int, typer.Option("--rounds", "-r", help="Training rounds in total.")] = 5000,
     seed: Seed = 0,
     out: Annotated[Path, typer.Option(help="The table (.npz), saved at checkpoints.")] = Path("table.npz"),
     metrics: Annotated[Path | None, typer.Option(
@@ -188,19 +188,21 @@ def train_nn(
     resume: Resume = False,
     folds: Annotated[int, typer.Option(help="k of the k-fold cross-validation.")] = 2,
     hidden_sizes: Annotated[str, typer.Option(help="Hidden sizes to try: 4-25 or 4,8,16.")] = "4-25",
-    learning_rates: Annotated[str, typer.Option(help="Step sizes to cross-validate.")] = "0.003,0.01,0.03",
+    learning_rates: Annotated[str, typer.Option(help="Step sizes to cross-validate.")] = "0.01,0.03,0.1",
     momenta: Annotated[str, typer.Option(help="Momenta to cross-validate.")] = "0,0.5,0.9",
-    epochs: Annotated[int, typer.Option(help="Pretraining passes over the training folds.")] = 100,
+    epochs: Annotated[int, typer.Option(help="Pretraining passes over the training folds.")] = 150,
     activation: Annotated[str, typer.Option(
         help="bipolar-sigmoid, tanh, sigmoid or relu.")] = "bipolar-sigmoid",
     head: Annotated[str, typer.Option(help="action-input, action-outputs, net-per-action.")] = "action-input",
-    action_encoding: Annotated[str, typer.Option(help="scalar (1..4) or one-hot (action-input).")] = "scalar",
-    replay: Annotated[int, typer.Option(help="Experience replay size online (0: none, as the study).")] = 0,
+    action_encoding: Annotated[str, typer.Option(help="one-hot or the study's scalar 1..4.")] = "one-hot",
+    replay: Annotated[int, typer.Option(
+        help="Experience replay size online; 0 updates once per transition as the study did, which undoes "
+             "the pretraining (README).")] = 2000,
     batch_size: Annotated[int, typer.Option(help="Replay batch size.")] = 32,
-    target_sync: Annotated[int, typer.Option(help="Target network sync period in updates (0: none).")] = 0,
+    target_sync: Annotated[int, typer.Option(help="Target network sync period in updates (0: none).")] = 100,
     adam: Annotated[bool, typer.Option(help="Refine with Adam instead of SGD with momentum.")] = False,
-    refine_learning_rate: Annotated[float | None, typer.Option(
-        help="Online step size [default: the cross-validated one]", show_default=False)] = None,
+    refine_learning_rate: Annotated[float, typer.Option(
+        help="Online step size (0: keep the cross-validated one).")] = 0.001,
     discount: Discount = 0.9,
     epsilon_start: EpsilonStart = 0.2,
     epsilon_end: EpsilonEnd = 0.05,
@@ -244,8 +246,8 @@ def train_nn(
             grid = len(pretrain.hidden_sizes) * len(pretrain.learning_rates) * len(pretrain.momenta)
             typer.echo(f"pretraining on {from_lut}: {grid} settings x {folds} folds", err=True)
         with _progress("train nn", rounds, first) as on_round:
-            _, result = run(settings, from_lut, out, net, pretrain, refine_learning_rate, metrics, cv_table,
-                            resume=resume, on_round=on_round)
+            _, result = run(settings, from_lut, out, net, pretrain, refine_learning_rate or None, metrics,
+                            cv_table, resume=resume, on_round=on_round)
     except (ValueError, BrainFileError) as exc:
         _fail(str(exc))
     except KeyboardInterrupt:

@@ -26,11 +26,13 @@ def synthetic_table() -> tuple[LookupTableBrain, np.ndarray]:
 @pytest.mark.parametrize("head", ["action-outputs", "net-per-action"])
 def test_cross_validation_finds_the_noise_floor_and_the_learning_step(head: str) -> None:
     table, truth = synthetic_table()
-    grid = PretrainSettings(hidden_sizes=(4, 12), learning_rates=(1e-6, 0.03), momenta=(0.9,), epochs=40)
+    grid = PretrainSettings(hidden_sizes=(4, 12), learning_rates=(1e-6, 0.03), momenta=(0.9,), epochs=60)
     brain, result = cross_validate(table, NetSettings(head=head), grid)
-    assert len(result.rows) == 4 and result.cells == 768 // (1 if head == "action-input" else 1)
+    assert len(result.rows) == 4 and result.cells == 768  # one row per state: all four actions visited
     by_lr = {r.learning_rate: r for r in result.rows if r.hidden == 12}
-    assert by_lr[1e-6].validation_rms > 2 * by_lr[0.03].validation_rms  # a step too small cannot learn
+    spread = table.q.std()
+    assert by_lr[1e-6].validation_rms > 0.9 * spread  # a step too small learns nothing: the targets' spread
+    assert by_lr[0.03].validation_rms < 0.6 * spread
     assert result.chosen.learning_rate == 0.03
     assert NOISE * 0.8 < result.chosen.validation_rms < NOISE * 1.4  # the noise is what cannot be learnt
     assert result.chosen.train_rms <= result.chosen.validation_rms + 0.05
