@@ -1,0 +1,330 @@
+"""The robot-learning papers' experiments: conditions, repeated seeded runs, tables next to the papers' numbers.
+
+Each :class:`Experiment` is a list of :class:`Condition` rows; a condition builds a fresh environment, agent and
+learned criterion from a seed, and :func:`run_experiment` trains it ``repeats`` times (seeds ``seed``,
+``seed + 1``, ...). Learning time is simulated time from the number of turns (``seconds_per_turn``).
+``tankarena experiment NAME`` runs one and writes ``results.json``, ``table.md`` and ``plot.png``.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import statistics
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from arena.envs.tasks import (
+    TANK_LENGTH,
+    DoorTraversal,
+    DoorTraversalEnv,
+    TankTaskEnv,
+    WallFollowing,
+    WallFollowingEnv,
+    paper_actions,
+)
+from arena.sensors import sector_minima
+from brains.fuzzy_art import FuzzyArtSettings
+from brains.grid import STUDY_320, STUDY_4096
+from brains.robot import (
+    Agent,
+    ArtStates,
+    BeamInputs,
+    GridBuilder,
+    LearnedCriterion,
+    LearningRun,
+    SectorInputs,
+    WallInputs,
+    evaluate,
+    train,
+)
+from brains.tabular import ALGORITHM_NAMES, EpsilonSchedule, TabularLearner, TraceSettings
+
+PAPER_000 = TraceSettings("naive", learning_rate=0.288282, discount=0.9, trace_decay=0.869965)
+"""The ``000`` paper's learning parameters (beta = 0.288282, gamma = 0.9, lambda = 0.869965)."""
+ART_000 = FuzzyArtSettings(vigilance=0.9125, choice=1e-5, learning_rate=0.0025)
+"""The ``000`` paper's Fuzzy ART parameters (alpha = 0.00001, beta = 0.0025, best rho = 0.9125)."""
+SARSA_002 = TraceSettings("sarsa", learning_rate=0.2, discount=0.9, trace_decay=0.8)
+"""SARSA(lambda) for the ``002`` paper (its best lambda, 0.8; alpha and gamma are not given there)."""
+EXPLORATION = EpsilonSchedule(((0, 0.05), (3000, 0.01), (8000, 0.0)))
+"""A decaying greedy threshold, piecewise over decisions as the ``002`` paper's."""
+WALL_CRITERION = LearnedCriterion(turns_without_failure=2000, budget=150_000)
+"""Wall following is learned after 2,000 turns (200 s) without a failure: about four laps of the room."""
+DOOR_CRITERION = LearnedCriterion(turns_without_failure=None, successes_in_a_row=10, budget=200_000)
+"""Door traversal is learned after 10 traversals in a row from random starts."""
+
+Setup = tuple[TankTaskEnv, Agent, LearnedCriterion]
+
+
+@dataclass(frozen=True)
+class Condition:
+    """One row of an experiment's table."""
+
+    label: str
+    build: Callable[[], Setup]
+    paper: dict[str, str] = field(default_factory=dict)
+    """The paper's numbers for this row, by column (``"time"``, ``"deviation"``, ``"states"``)."""
+    x: float | None = None
+    """Its position on the plot's x axis for sweeps (vigilance, lambda), None for bars."""
+    group: str = ""
+    """Sweeps: the curve the row belongs to."""
+
+
+@dataclass(frozen=True)
+class Experiment:
+    """A paper's comparison."""
+
+    name: str
+    title: str
+    paper: str
+    conditions: Callable[[], list[Condition]]
+    notes: str = ""
+    x_label: str = ""
+
+
+def _wall_agent(settings: TraceSettings, states: str = "grid320", vigilance: float = 0.9125,
+                coding: str = "complement", actions: int = 8) -> Callable[[WallFollowingEnv], Agent]:
+    def make(env: WallFollowingEnv) -> Agent:
+        n = len(env.settings.actions)
+        learner = TabularLearner(n, settings)
+        if states == "grid320":
+            return Agent(WallInputs(), GridBuilder(STUDY_320), learner, EXPLORATION)
+        if states == "grid4096":
+            return Agent(SixSectors(), GridBuilder(STUDY_4096), learner, EXPLORATION)
+        art = FuzzyArtSettings(vigilance=vigilance, choice=ART_000.choice, learning_rate=ART_000.learning_rate,
+                               coding=coding)  # type: ignore[arg-type]
+        return Agent(SectorInputs(8), ArtStates(8, art), learner, EXPLORATION)
+    return make
+
+
+@dataclass(frozen=True, slots=True)
+class SixSectors:
+    """The ``002`` paper's 4096-state input: six 30-degree sectors, each its minimum in tank lengths."""
+
+    def __call__(self, env: TankTaskEnv) -> np.ndarray:
+        return sector_minima(env.laser.angles, env.readings, 6) / TANK_LENGTH
+
+
+def _wall(agent: Callable[[WallFollowingEnv], Agent], task: WallFollowing | None = None,
+          criterion: LearnedCriterion = WALL_CRITERION) -> Callable[[], Setup]:
+    def build() -> Setup:
+        env = WallFollowingEnv(task or WallFollowing())
+        return env, agent(env), criterion
+    return build
+
+
+def _door(beams: int, states: str, coding: str = "complement") -> Callable[[], Setup]:
+    def build() -> Setup:
+        env = DoorTraversalEnv(DoorTraversal())
+        learner = TabularLearner(len(env.settings.actions), PAPER_000)
+        if states == "grid":
+            return env, Agent(WallInputs(), GridBuilder(STUDY_320), learner, EXPLORATION), DOOR_CRITERION
+        art = FuzzyArtSettings(vigilance=ART_000.vigilance, choice=ART_000.choice,
+                               learning_rate=ART_000.learning_rate, coding=coding)  # type: ignore[arg-type]
+        perception = SectorInputs(8) if beams == 8 else BeamInputs()
+        return env, Agent(perception, ArtStates(beams, art), learner, EXPLORATION), DOOR_CRITERION
+    return build
+
+
+def _table1() -> list[Condition]:
+    paper = {"q-learning": ("00:29:37", "00:13:59"), "watkins": ("00:21:35", "00:12:32"),
+             "naive": ("00:17:21", "00:08:21"), "tbf": ("00:16:39", "00:08:14")}
+    rows = []
+    for algorithm, (time, deviation) in paper.items():
+        settings = TraceSettings(algorithm, learning_rate=PAPER_000.learning_rate,  # type: ignore[arg-type]
+                                 discount=PAPER_000.discount, trace_decay=PAPER_000.trace_decay)
+        rows.append(Condition(ALGORITHM_NAMES[algorithm], _wall(_wall_agent(settings)),
+                              {"time": time, "deviation": deviation}))
+    return rows
+
+
+def _fig2() -> list[Condition]:
+    rows = []
+    for coding, group in (("normalised", "no CC"), ("complement", "CC")):
+        for vigilance in (0.85, 0.875, 0.9, 0.9125, 0.925, 0.95):
+            rows.append(Condition(f"rho {vigilance} {group}",
+                                  _wall(_wall_agent(PAPER_000, "art", vigilance, coding)), x=vigilance,
+                                  group=group))
+    return rows
+
+
+def _table2() -> list[Condition]:
+    return [
+        Condition("fixed grid, 8 sectors", _door(8, "grid"), {"time": "01:36:53", "deviation": "00:57:55",
+                                                              "states": "221 (SOM)"}),
+        Condition("Fuzzy ART, 8 sectors, no CC", _door(8, "art", "normalised"),
+                  {"time": "NA", "deviation": "NA", "states": "63.22"}),
+        Condition("Fuzzy ART, 8 sectors, CC", _door(8, "art"),
+                  {"time": "01:37:12", "deviation": "01:00:55", "states": "94.87"}),
+        Condition("Fuzzy ART, 181 beams, no CC", _door(181, "art", "normalised"),
+                  {"time": "01:57:48", "deviation": "01:05:31", "states": "134.33"}),
+        Condition("Fuzzy ART, 181 beams, CC", _door(181, "art"),
+                  {"time": "00:39:56", "deviation": "00:23:20", "states": "82.87"}),
+    ]
+
+
+def _sarsa(**options: Any) -> TraceSettings:
+    values = {"algorithm": "sarsa", "learning_rate": SARSA_002.learning_rate, "discount": SARSA_002.discount,
+              "trace_decay": SARSA_002.trace_decay, **options}
+    return TraceSettings(**values)
+
+
+def _table2_002() -> list[Condition]:
+    return [Condition("320 states (default)", _wall(_wall_agent(_sarsa())), {"time": "7:06"}),
+            Condition("4096 states", _wall(_wall_agent(_sarsa(), "grid4096")), {"time": "6:30"})]
+
+
+def _table3_002() -> list[Condition]:
+    six = WallFollowing(actions=paper_actions(count=6))
+    return [Condition("8 actions (default)", _wall(_wall_agent(_sarsa())), {"time": "7:06", "steps": "2616"}),
+            Condition("6 actions", _wall(_wall_agent(_sarsa()), six), {"time": "14:10", "steps": "5674"})]
+
+
+def _table4_002() -> list[Condition]:
+    return [Condition(f"{label}", _wall(_wall_agent(_sarsa()), WallFollowing(reward=reward)),  # type: ignore[arg-type]
+                      {"time": time})
+            for label, reward, time in (("{-1, 0} (default)", "default", "7:06"),
+                                        ("{-1, 0, +1}", "plus", "23:03"),
+                                        ("{-1, 0, 0.5, 1}", "graded", "9:13"))]
+
+
+def _fig8_002() -> list[Condition]:
+    return [Condition(f"lambda {lam}", _wall(_wall_agent(_sarsa(trace_decay=lam))), x=lam, group="SARSA(lambda)")
+            for lam in (0.1, 0.3, 0.5, 0.7, 0.8, 0.9)]
+
+
+EXPERIMENTS: dict[str, Experiment] = {
+    e.name: e for e in (
+        Experiment("000-table1", "Wall following with a fixed state grid: learning time per algorithm",
+                   "000 Table 1", _table1,
+                   "Fixed grid: the 002 paper's 320 hand-made states (the 000 paper used a 220-neuron SOM)."),
+        Experiment("000-fig2", "Wall following, Naive Q(lambda) + Fuzzy ART: learning time against vigilance",
+                   "000 Fig. 2", _fig2, "Paper: valid range about [0.900, 0.950], best about 0.9125; "
+                   "complement coding helps away from the best vigilance.", "vigilance"),
+        Experiment("000-table2", "Door traversal, Naive Q(lambda): fixed grid against Fuzzy ART",
+                   "000 Table 2", _table2, "Learned: 10 traversals in a row; the paper's fixed states are a SOM."),
+        Experiment("002-table2", "Wall following, SARSA(lambda): state space size", "002 Table 2", _table2_002),
+        Experiment("002-table3", "Wall following, SARSA(lambda): action set", "002 Table 3", _table3_002),
+        Experiment("002-table4", "Wall following, SARSA(lambda): reward function", "002 Table 4", _table4_002),
+        Experiment("002-fig8", "Wall following, SARSA(lambda): learning time against lambda", "002 Fig. 8",
+                   _fig8_002, "Paper: lambda 0.1 learned fastest and 0.5 slowest (average reward).", "lambda"),
+    )
+}
+"""The experiments ``tankarena experiment`` runs, by name."""
+
+
+def clock(seconds: float) -> str:
+    """``hh:mm:ss``, as the ``000`` paper writes its times."""
+    total = round(seconds)
+    return f"{total // 3600:02d}:{total % 3600 // 60:02d}:{total % 60:02d}"
+
+
+@dataclass
+class ConditionResult:
+    """All repeats of one condition."""
+
+    condition: Condition
+    runs: list[LearningRun]
+    greedy_success: list[float]
+
+    @property
+    def learned(self) -> list[LearningRun]:
+        return [r for r in self.runs if r.learned]
+
+    def summary(self) -> dict[str, Any]:
+        """Mean and deviation of the learning time over the runs that learned, states, learned share."""
+        times = [r.seconds for r in self.learned]
+        return {"label": self.condition.label, "learned": len(self.learned), "runs": len(self.runs),
+                "mean_seconds": statistics.fmean(times) if times else None,
+                "std_seconds": statistics.stdev(times) if len(times) > 1 else None,
+                "mean_turns": statistics.fmean([r.turns for r in self.learned]) if times else None,
+                "mean_states": statistics.fmean([r.states for r in self.runs]),
+                "greedy_success": statistics.fmean(self.greedy_success) if self.greedy_success else None,
+                "x": self.condition.x, "group": self.condition.group, "paper": self.condition.paper}
+
+
+def run_experiment(experiment: Experiment, repeats: int, seed: int,
+                   progress: Callable[[str], None] | None = None) -> list[ConditionResult]:
+    """Train every condition ``repeats`` times; after each run that learned, test the greedy policy."""
+    results = []
+    for condition in experiment.conditions():
+        runs, greedy = [], []
+        for repeat in range(repeats):
+            env, agent, criterion = condition.build()
+            run = train(env, agent, criterion, seed + repeat)
+            runs.append(run)
+            if run.learned:
+                episodes, turns = (20, 1500) if isinstance(env, DoorTraversalEnv) else (3, 2000)
+                greedy.append(evaluate(env, agent, episodes, turns, seed + 10_000 + repeat).success_rate)
+            if progress is not None:
+                progress(f"{condition.label} #{repeat + 1}: {'learned' if run.learned else 'not learned'} in "
+                         f"{clock(run.seconds)} ({run.turns} turns, {run.states} states)")
+        results.append(ConditionResult(condition, runs, greedy))
+    return results
+
+
+def table(experiment: Experiment, results: list[ConditionResult], seconds_per_turn: float = 0.1) -> str:
+    """A markdown table: our learning time (mean and deviation), learned share and states, the paper's."""
+    paper_columns = sorted({k for r in results for k in r.condition.paper})
+    head = ["Condition", "Learning time", "Std. deviation", "Learned", "States", "Greedy success",
+            *[f"Paper: {c}" for c in paper_columns]]
+    lines = [f"**{experiment.paper}: {experiment.title}**", "", "| " + " | ".join(head) + " |",
+             "|" + "---|" * len(head)]
+    for result in results:
+        s = result.summary()
+        mean = clock(s["mean_seconds"]) if s["mean_seconds"] is not None else "NA"
+        std = clock(s["std_seconds"]) if s["std_seconds"] is not None else "NA"
+        success = f"{100 * s['greedy_success']:.0f}%" if s["greedy_success"] is not None else "-"
+        cells = [s["label"], mean, std, f"{s['learned']}/{s['runs']}", f"{s['mean_states']:.1f}", success,
+                 *[result.condition.paper.get(c, "") for c in paper_columns]]
+        lines.append("| " + " | ".join(cells) + " |")
+    lines.append("")
+    lines.append(f"Learning time: simulated time to the learned criterion ({seconds_per_turn} s per turn), mean "
+                 "over the runs that learned. " + experiment.notes)
+    return "\n".join(lines) + "\n"
+
+
+def write_outputs(experiment: Experiment, results: list[ConditionResult], out: Path, repeats: int,
+                  seed: int) -> list[Path]:
+    """``results.json``, ``table.md`` and ``plot.png`` in ``out``."""
+    out.mkdir(parents=True, exist_ok=True)
+    data = {"experiment": experiment.name, "paper": experiment.paper, "repeats": repeats, "seed": seed,
+            "conditions": [{**r.summary(), "runs": [run.to_dict() for run in r.runs]} for r in results]}
+    paths = [out / "results.json", out / "table.md", out / "plot.png"]
+    paths[0].write_text(json.dumps(data, indent=1) + "\n")
+    paths[1].write_text(table(experiment, results))
+    plot(experiment, results, paths[2])
+    return paths
+
+
+def plot(experiment: Experiment, results: list[ConditionResult], path: Path) -> None:
+    """Learning time (minutes, mean and deviation) per condition: bars, or curves over ``x`` for sweeps."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(7, 4))
+    summaries = [r.summary() for r in results]
+    minutes = [(s["mean_seconds"] or math.nan) / 60 for s in summaries]
+    errors = [(s["std_seconds"] or 0.0) / 60 for s in summaries]
+    if all(s["x"] is not None for s in summaries):
+        for group in dict.fromkeys(s["group"] for s in summaries):
+            rows = [i for i, s in enumerate(summaries) if s["group"] == group]
+            ax.errorbar([summaries[i]["x"] for i in rows], [minutes[i] for i in rows],
+                        yerr=[errors[i] for i in rows], marker="o", capsize=3, label=group)
+        ax.set_xlabel(experiment.x_label)
+        ax.legend()
+    else:
+        ax.bar(range(len(summaries)), minutes, yerr=errors, capsize=4, color="#4a6fa5")
+        ax.set_xticks(range(len(summaries)), [s["label"] for s in summaries], rotation=15, ha="right",
+                      fontsize=8)
+    ax.set_ylabel("learning time (simulated minutes)")
+    ax.set_title(f"{experiment.paper}: {experiment.title}", fontsize=9)
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
