@@ -160,7 +160,7 @@ class _BulletPeer:
     """The engine's side of one bullet."""
 
     __slots__ = ("owner", "bullet", "x", "y", "last_x", "last_y", "heading", "power", "speed", "state",
-                 "frame", "victim", "line")
+                 "frame", "victim", "line", "active")
 
     def __init__(self, owner: _RobotPeer, bullet: Bullet, x: float, y: float, heading: float,
                  power: float) -> None:
@@ -172,13 +172,17 @@ class _BulletPeer:
         self.power = power
         self.speed = rules.bullet_speed(power)
         self.state = "fired"
+        self.active = True
+        """Still flying: 'fired' or 'moving'."""
         self.frame = 0
         self.victim: _RobotPeer | None = None
         self.line = (x, y, x, y)
 
-    @property
-    def active(self) -> bool:
-        return self.state == "fired" or self.state == "moving"
+    def hit(self, state: str) -> None:
+        """The bullet hit something ('hit_wall', 'hit_victim', 'hit_bullet'); its explosion starts."""
+        self.state = state
+        self.active = False
+        self.frame = 0
 
     def sync(self) -> None:
         """Update the bot-side bullet object, as Robocode's bullet status updates do."""
@@ -493,8 +497,7 @@ class Battle:
                 bullet.line = (bullet.last_x, bullet.last_y, bullet.x, bullet.y)
                 if (bullet.x - radius <= 0 or bullet.y - radius <= 0 or bullet.x + radius >= width
                         or bullet.y + radius >= height):
-                    bullet.state = "hit_wall"
-                    bullet.frame = 0
+                    bullet.hit("hit_wall")
                     self._add_event(bullet.owner, BulletMissedEvent(time=self.time, bullet=bullet.bullet))
                 if bullet.active and self.obstacles:
                     self._check_bullet_hits_obstacle(bullet)
@@ -502,10 +505,10 @@ class Battle:
                     self._check_bullet_hits_robot(bullet)
                 if bullet.active:
                     self._check_bullet_hits_bullet(bullet)
-            if bullet.state == "fired":
-                if bullet.frame > 0:
+            if bullet.active:
+                if bullet.state == "fired" and bullet.frame > 0:
                     bullet.state = "moving"
-            elif bullet.state != "moving" and bullet.frame >= EXPLOSION_FRAMES:
+            elif bullet.frame >= EXPLOSION_FRAMES:
                 bullet.state = "inactive"
             bullet.sync()
         self.bullets = [b for b in self.bullets if b.state != "inactive"]
@@ -517,8 +520,7 @@ class Battle:
             return
         bullet.x, bullet.y = x0 + alpha * (x1 - x0), y0 + alpha * (y1 - y0)
         bullet.line = (x0, y0, bullet.x, bullet.y)
-        bullet.state = "hit_wall"
-        bullet.frame = 0
+        bullet.hit("hit_wall")
         self._add_event(bullet.owner, BulletMissedEvent(time=self.time, bullet=bullet.bullet))
 
     def _check_bullet_hits_robot(self, bullet: _BulletPeer) -> None:
@@ -530,8 +532,7 @@ class Battle:
             return
         victim = hit[0] if len(hit) == 1 else self._shuffled(hit)[0]
         owner = bullet.owner
-        bullet.state = "hit_victim"
-        bullet.frame = 0
+        bullet.hit("hit_victim")
         bullet.victim = victim
         damage = rules.bullet_damage(bullet.power)
         score = min(damage, victim.energy)
@@ -555,8 +556,7 @@ class Battle:
             if (other is not bullet and other.active and other.owner is not bullet.owner
                     and segments_intersect(*bullet.line, *other.line)):
                 for b in (bullet, other):
-                    b.state = "hit_bullet"
-                    b.frame = 0
+                    b.hit("hit_bullet")
                     b.x, b.y = b.last_x, b.last_y
                     b.sync()
                 self._add_event(bullet.owner, BulletHitBulletEvent(time=self.time, bullet=bullet.bullet,

@@ -38,6 +38,8 @@ class ArenaSpace:
         self.tank_bodies: list[pymunk.Body] = []
         self.tank_shapes: list[pymunk.Poly] = []
         self.obstacles: list[pymunk.Shape] = []
+        self._pending: dict[int, tuple[float, float]] = {}
+        """Tank positions not yet pushed to pymunk: moving a body is deferred until a query needs it."""
 
     def add_tank(self, x: float, y: float) -> int:
         """Add a tank box centred on (x, y); returns its index."""
@@ -62,13 +64,24 @@ class ArenaSpace:
         return shape
 
     def move_tank(self, index: int, x: float, y: float) -> None:
-        """Put tank ``index``'s box at (x, y) and refresh the space's index for it."""
-        body = self.tank_bodies[index]
-        body.position = (x, y)
-        self.space.reindex_shapes_for_body(body)
+        """Put tank ``index``'s box at (x, y) (pushed to pymunk when a query next needs it)."""
+        self._pending[index] = (x, y)
+
+    def sync(self, index: int | None = None) -> None:
+        """Push pending tank positions (one tank, or all) into the pymunk space."""
+        pending = self._pending
+        if not pending:
+            return
+        for i in ([index] if index is not None else list(pending)):
+            position = pending.pop(i, None)
+            if position is not None:
+                body = self.tank_bodies[i]
+                body.position = position
+                self.space.reindex_shapes_for_body(body)
 
     def segment_hits_tank(self, index: int, x0: float, y0: float, x1: float, y1: float) -> bool:
         """True if the segment (x0, y0)-(x1, y1) touches tank ``index``'s box, including a segment inside it."""
+        self.sync(index)
         shape = self.tank_shapes[index]
         if shape.segment_query((x0, y0), (x1, y1), 0.0) is not None:
             return True
@@ -98,6 +111,7 @@ class ArenaSpace:
     def ray_cast(self, x: float, y: float, heading: float, max_range: float, mask: int,
                  ignore_tank: int | None = None) -> float:
         """Distance along ``heading`` to the first shape of the categories in ``mask`` (``max_range`` if none)."""
+        self.sync()
         end = (x + max_range * math.sin(heading), y + max_range * math.cos(heading))
         shape_filter = pymunk.ShapeFilter(mask=mask)
         best = max_range

@@ -122,6 +122,7 @@ class Laser:
             return edges
         half = rules.ROBOT_HALF_SIZE
         boxes = []
+        space.sync()
         for index, body in enumerate(space.tank_bodies):
             if index == ignore_tank:
                 continue

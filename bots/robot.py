@@ -142,9 +142,11 @@ class _EventManager:
                          if getattr(cls, name) is not getattr(Robot, name)}
 
     def priority(self, event: Event) -> int:
-        if isinstance(event, CustomEvent):
+        cls = type(event)
+        if cls is CustomEvent:
             return event.priority
-        return self.priorities.get(type(event), event.DEFAULT_PRIORITY)
+        priority = self.priorities.get(cls)
+        return event.DEFAULT_PRIORITY if priority is None else priority
 
     def _sort_key(self, event: Event) -> tuple[int, int, float]:
         distance = event.distance if isinstance(event, ScannedRobotEvent) else 0.0
