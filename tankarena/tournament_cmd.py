@@ -61,7 +61,7 @@ def tournament(
     from tankarena.cli import fail
     from tournaments import RunOptions, run_tournament
     from tournaments.backends import BACKENDS
-    from tournaments.progress import NoProgress, ProgressBar
+    from tournaments.progress import ProgressBar, ProgressLines
     from tournaments.report import REPORT_MD
     from tournaments.runner import check_bots
     from tournaments.store import CONFIG_FILE, StoreError
@@ -95,7 +95,7 @@ def tournament(
     where = "in this process" if backend == "serial" else f"on {workers} {backend} worker(s)"
     typer.echo(f"tournament: {config.mode} of {len(config.bots)} bots, {config.rounds} rounds per pairing, "
                f"seed {config.seed}, {where}, results in {out}", err=True)
-    progress = ProgressBar() if sys.stderr.isatty() else NoProgress()
+    progress = ProgressBar() if sys.stderr.isatty() else ProgressLines()
     try:
         summary = run_tournament(config, out, options, resume=resume, retry_failed=retry_failed,
                                  progress=progress)

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import sys
+import time
 from typing import Protocol
 
 from rich.console import Console
@@ -46,6 +48,41 @@ class NoProgress:
 
     def stop(self) -> None:
         """Nothing to show."""
+
+
+class ProgressLines:
+    """A plain line on stderr every ``every`` seconds and at the end: for logs, where a bar cannot redraw."""
+
+    def __init__(self, every: float = 30.0) -> None:
+        self.every = every
+        self.total = self.done = self.failed = 0
+        self._started = self._last = 0.0
+        self._done_at_start = 0
+
+    def start(self, total_rounds: int, done_rounds: int) -> None:
+        """Remember where the tournament starts from."""
+        self.total, self.done, self._done_at_start = total_rounds, done_rounds, done_rounds
+        self._started = self._last = time.monotonic()
+
+    def advance(self, record: MatchRecord) -> None:
+        """Count a stored match; print a line if it is time."""
+        self.done += record.rounds
+        self.failed += 0 if record.ok else 1
+        if time.monotonic() - self._last >= self.every:
+            self._print()
+
+    def stop(self) -> None:
+        """The last line."""
+        if self.done > self._done_at_start:
+            self._print()
+
+    def _print(self) -> None:
+        self._last = time.monotonic()
+        elapsed = self._last - self._started
+        rate = (self.done - self._done_at_start) / elapsed if elapsed > 0 else 0.0
+        left = f", {(self.total - self.done) / rate:.0f} s left" if rate > 0 and self.done < self.total else ""
+        failed = f", {self.failed} failed matches" if self.failed else ""
+        print(f"rounds {self.done}/{self.total}, {rate:.1f} rounds/s{left}{failed}", file=sys.stderr, flush=True)
 
 
 class ProgressBar:

@@ -12,6 +12,8 @@ from tournament_helpers import spec
 from typer.testing import CliRunner
 
 from tankarena.cli import app
+from tournaments.progress import ProgressLines
+from tournaments.record import MatchRecord
 from tournaments.report import REPORT_MD, SUMMARY_CSV, SUMMARY_JSON
 
 runner = CliRunner()
@@ -77,3 +79,13 @@ def test_importing_tournaments_loads_no_heavy_library() -> None:
             "print([m for m in ('matplotlib', 'torch', 'ray', 'pygame') if m in sys.modules])")
     found = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert found.stdout.strip() == "[]"
+
+
+def test_progress_lines_for_logs_show_rounds_rate_and_time_left(capsys: pytest.CaptureFixture[str]) -> None:
+    progress = ProgressLines(every=0.0)
+    progress.start(total_rounds=30, done_rounds=10)
+    progress.advance(MatchRecord(0, ("A", "B"), 1, 0, 10, "ok"))
+    progress.advance(MatchRecord(1, ("A", "B"), 1, 10, 10, "failed", "worker died"))
+    lines = capsys.readouterr().err.splitlines()
+    assert lines[0].startswith("rounds 20/30, ") and "s left" in lines[0]
+    assert lines[1].startswith("rounds 30/30, ") and lines[1].endswith("1 failed matches")
