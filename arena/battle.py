@@ -268,6 +268,7 @@ class Battle:
         self.round_results: list[RoundResult] = []
         self.faults: list[BotFault] = []
         self._dead_this_turn: list[_RobotPeer] = []
+        self._halting = False
         self._uniforms: list[float] = []
         self._uniform_pos = 0
         self._watchdog = Watchdog(settings.hang_timeout)
@@ -299,6 +300,7 @@ class Battle:
         self.inactivity_energy = 0.0
         self.bullets = []
         self.round_over = False
+        self._halting = False
         self._dead_this_turn = []
         for robot in self.robots:
             self._place(robot)
@@ -331,6 +333,9 @@ class Battle:
         else:
             with self._watchdog:
                 self._wake_robots()
+            if self._halting:  # as in Robocode, a halted robot's last commands still reach the engine
+                for robot in self.robots:
+                    self._stop_robot(robot)
         self._notify()
 
     def finish(self) -> BattleResults:
@@ -810,10 +815,7 @@ class Battle:
                         robot.stats.firsts += 1
                     robot.is_winner = True
                     self._add_event(robot, WinEvent(time=self.time))
-        if self.end_timer > rules.TURNS_BEFORE_HALT:
-            for robot in self.robots:
-                if not robot.finished:
-                    self._stop_robot(robot)
+        self._halting = self.end_timer > rules.TURNS_BEFORE_HALT
         self.end_timer += 1
 
     def _wake_robots(self) -> None:

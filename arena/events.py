@@ -82,7 +82,8 @@ class Event:
 
 
 def _degrees(radians_field: str) -> property:
-    return property(lambda self: math.degrees(getattr(self, radians_field)), doc="The angle in degrees.")
+    # Robocode's events convert with ``angle * 180.0 / Math.PI``; the same order of operations keeps every bit
+    return property(lambda self: getattr(self, radians_field) * 180.0 / math.pi, doc="The angle in degrees.")
 
 
 @dataclass(frozen=True, slots=True, kw_only=True)

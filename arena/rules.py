@@ -14,6 +14,7 @@ from typing import TypeVar
 import numpy as np
 
 Number = TypeVar("Number", float, np.ndarray)
+_TWO_PI = 2 * math.pi
 
 # --- geometry ---------------------------------------------------------------------------------------------------
 ROBOT_SIZE = 36.0
@@ -171,38 +172,48 @@ def stopping_distance(velocity: float) -> float:
     return distance
 
 
+# The four normalisations are Robocode's ``Utils`` expressions with Java's ``%`` (C's fmod, which keeps the sign
+# of the dividend), so that tiny negative angles stay tiny negative angles exactly as in the real engine.
 def normal_absolute_angle(angle: Number) -> Number:
     """Angle in radians normalised to [0, 2pi)."""
-    two_pi = 2 * math.pi
     if isinstance(angle, np.ndarray):
-        return np.mod(angle, two_pi)
-    angle %= two_pi
-    return angle if angle < two_pi else 0.0
+        angle = np.fmod(angle, _TWO_PI)
+        return np.where(angle >= 0, angle, angle + _TWO_PI)
+    angle = math.fmod(angle, _TWO_PI)
+    return angle if angle >= 0 else angle + _TWO_PI
 
 
 def normal_relative_angle(angle: Number) -> Number:
     """Angle in radians normalised to [-pi, pi)."""
-    two_pi = 2 * math.pi
     if isinstance(angle, np.ndarray):
-        return np.mod(angle + math.pi, two_pi) - math.pi
-    angle %= two_pi
-    return angle if angle < math.pi else angle - two_pi
+        angle = np.fmod(angle, _TWO_PI)
+        return np.where(angle >= 0, np.where(angle < math.pi, angle, angle - _TWO_PI),
+                        np.where(angle >= -math.pi, angle, angle + _TWO_PI))
+    angle = math.fmod(angle, _TWO_PI)
+    if angle >= 0:
+        return angle if angle < math.pi else angle - _TWO_PI
+    return angle if angle >= -math.pi else angle + _TWO_PI
 
 
 def normal_absolute_angle_degrees(angle: Number) -> Number:
     """Angle in degrees normalised to [0, 360)."""
     if isinstance(angle, np.ndarray):
-        return np.mod(angle, 360.0)
-    angle %= 360.0
-    return angle if angle < 360.0 else 0.0
+        angle = np.fmod(angle, 360.0)
+        return np.where(angle >= 0, angle, angle + 360.0)
+    angle = math.fmod(angle, 360.0)
+    return angle if angle >= 0 else angle + 360.0
 
 
 def normal_relative_angle_degrees(angle: Number) -> Number:
     """Angle in degrees normalised to [-180, 180)."""
     if isinstance(angle, np.ndarray):
-        return np.mod(angle + 180.0, 360.0) - 180.0
-    angle %= 360.0
-    return angle if angle < 180.0 else angle - 360.0
+        angle = np.fmod(angle, 360.0)
+        return np.where(angle >= 0, np.where(angle < 180.0, angle, angle - 360.0),
+                        np.where(angle >= -180.0, angle, angle + 360.0))
+    angle = math.fmod(angle, 360.0)
+    if angle >= 0:
+        return angle if angle < 180.0 else angle - 360.0
+    return angle if angle >= -180.0 else angle + 360.0
 
 
 def normal_near_absolute_angle(angle: float) -> float:

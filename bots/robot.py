@@ -153,10 +153,10 @@ class _EventManager:
         return (event.time, -self.priority(event), distance)
 
     def process_events(self, time: int) -> None:
-        oldest = time - rules.MAX_EVENT_AGE
+        too_old = time - rules.MAX_EVENT_AGE  # Robocode drops events from this turn and before (EventQueue.clear)
         queue = self.queue
-        if queue and queue[0].time < oldest:
-            queue[:] = [e for e in queue if e.time >= oldest or e.CRITICAL]
+        if queue and min(e.time for e in queue) <= too_old:
+            queue[:] = [e for e in queue if e.time > too_old or e.CRITICAL]
         for condition in list(self.custom_events):
             if self.robot._test_condition(condition):
                 queue.append(CustomEvent(time=time, condition=condition))
@@ -371,17 +371,24 @@ class Robot:
         """Y of the robot's centre."""
         return self._status.y
 
+    # The degree getters use Robocode's own expressions, operation for operation, so that bots that compare
+    # angles for equality (TrackFire's ``bearing_from_gun == 0``) take the same branches as in Java.
     def get_heading(self) -> float:
         """Body heading in degrees, [0, 360)."""
-        return math.degrees(self._status.heading_radians)
+        degrees = 180.0 * self._status.heading_radians / math.pi
+        while degrees < 0:
+            degrees += 360
+        while degrees >= 360:
+            degrees -= 360
+        return degrees
 
     def get_gun_heading(self) -> float:
         """Gun heading in degrees."""
-        return math.degrees(self._status.gun_heading_radians)
+        return self._status.gun_heading_radians * 180.0 / math.pi
 
     def get_radar_heading(self) -> float:
         """Radar heading in degrees."""
-        return math.degrees(self._status.radar_heading_radians)
+        return self._status.radar_heading_radians * 180.0 / math.pi
 
     def get_velocity(self) -> float:
         """Velocity in pixels per turn (negative when moving backward)."""
