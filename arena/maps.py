@@ -347,13 +347,14 @@ def _builtins() -> None:
     BUILTIN_MAPS["field"] = {
         "name": "field", "width": 800, "height": 600,
         "description": "A cluttered field for goal seeking (the 001 paper's Fig. 2): scattered convex "
-                       "obstacles between the points A and B of the return trips.",
+                       "obstacles between the corner points A, B, C and D of the return trips.",
         "obstacles": [
             _rect(180, 120, 240, 260), [[300, 330], [380, 300], [360, 400]], _rect(420, 120, 470, 230),
             [[520, 330], [600, 310], [620, 380], [560, 430]], _rect(250, 440, 330, 480),
             [[640, 150], [700, 200], [630, 250]], [[120, 330], [170, 360], [140, 420], [90, 390]],
             _rect(430, 480, 470, 560), *closet],
-        "starts": [[50, 50, 110, 110]], "goals": {"A": [80, 80], "B": [720, 500]}, "goal_radius": 30,
+        "starts": [[50, 50, 110, 110]], "goal_radius": 30,
+        "goals": {"A": [80, 80], "B": [720, 500], "C": [80, 500], "D": [720, 80]},
         "parking": parking,
     }
 

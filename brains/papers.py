@@ -3,7 +3,8 @@
 Each :class:`Experiment` is a list of :class:`Condition` rows; a condition builds a fresh environment, agent and
 learned criterion from a seed, and :func:`run_experiment` trains it ``repeats`` times (seeds ``seed``,
 ``seed + 1``, ...). Learning time is simulated time from the number of turns (``seconds_per_turn``).
-``tankarena experiment NAME`` runs one and writes ``results.json``, ``table.md`` and ``plot.png``.
+``tankarena experiment NAME`` runs one (:func:`run`) and writes ``results.json``, ``table.md`` and ``plot.png``
+(:func:`write_outputs`).
 """
 
 from __future__ import annotations
@@ -22,12 +23,15 @@ from arena.envs.tasks import (
     TANK_LENGTH,
     DoorTraversal,
     DoorTraversalEnv,
+    GoalSeeking,
+    GoalSeekingEnv,
     TankTaskEnv,
     WallFollowing,
     WallFollowingEnv,
     paper_actions,
 )
-from arena.sensors import sector_minima
+from arena.sensors import SonarGroups, sector_minima
+from brains.assoc_memory import ReactiveNavigator, navigator_actions, run_trials
 from brains.fuzzy_art import FuzzyArtSettings
 from brains.grid import STUDY_320, STUDY_4096
 from brains.robot import (
@@ -75,15 +79,27 @@ class Condition:
 
 
 @dataclass(frozen=True)
+class Report:
+    """What an experiment produced: its markdown table, its data for ``results.json``, and its plot."""
+
+    table: str
+    data: dict[str, Any]
+    draw: Callable[[Any], None]
+    """Draws the plot on a matplotlib ``Axes``."""
+
+
+@dataclass(frozen=True)
 class Experiment:
-    """A paper's comparison."""
+    """A paper's comparison: rows of tabular-learner conditions, or a runner of its own."""
 
     name: str
     title: str
     paper: str
-    conditions: Callable[[], list[Condition]]
+    conditions: Callable[[], list[Condition]] = list
     notes: str = ""
     x_label: str = ""
+    runner: Callable[[Experiment, int, int, Callable[[str], None] | None], Report] | None = None
+    """Runs the experiment itself (``repeats``, ``seed``, ``progress``) instead of training ``conditions``."""
 
 
 def _wall_agent(settings: TraceSettings, states: str = "grid320", vigilance: float = 0.9125,
@@ -197,24 +213,6 @@ def _fig8_002() -> list[Condition]:
             for lam in (0.1, 0.3, 0.5, 0.7, 0.8, 0.9)]
 
 
-EXPERIMENTS: dict[str, Experiment] = {
-    e.name: e for e in (
-        Experiment("000-table1", "Wall following with a fixed state grid: learning time per algorithm",
-                   "000 Table 1", _table1,
-                   "Fixed grid: the 002 paper's 320 hand-made states (the 000 paper used a 220-neuron SOM)."),
-        Experiment("000-fig2", "Wall following, Naive Q(lambda) + Fuzzy ART: learning time against vigilance",
-                   "000 Fig. 2", _fig2, "Paper: valid range about [0.900, 0.950], best about 0.9125; "
-                   "complement coding helps away from the best vigilance.", "vigilance"),
-        Experiment("000-table2", "Door traversal, Naive Q(lambda): fixed grid against Fuzzy ART",
-                   "000 Table 2", _table2, "Learned: 10 traversals in a row; the paper's fixed states are a SOM."),
-        Experiment("002-table2", "Wall following, SARSA(lambda): state space size", "002 Table 2", _table2_002),
-        Experiment("002-table3", "Wall following, SARSA(lambda): action set", "002 Table 3", _table3_002),
-        Experiment("002-table4", "Wall following, SARSA(lambda): reward function", "002 Table 4", _table4_002),
-        Experiment("002-fig8", "Wall following, SARSA(lambda): learning time against lambda", "002 Fig. 8",
-                   _fig8_002, "Paper: lambda 0.1 learned fastest and 0.5 slowest (average reward).", "lambda"),
-    )
-}
-"""The experiments ``tankarena experiment`` runs, by name."""
 
 
 def clock(seconds: float) -> str:
@@ -288,27 +286,38 @@ def table(experiment: Experiment, results: list[ConditionResult], seconds_per_tu
     return "\n".join(lines) + "\n"
 
 
-def write_outputs(experiment: Experiment, results: list[ConditionResult], out: Path, repeats: int,
-                  seed: int) -> list[Path]:
-    """``results.json``, ``table.md`` and ``plot.png`` in ``out``."""
-    out.mkdir(parents=True, exist_ok=True)
+def run(experiment: Experiment, repeats: int, seed: int, progress: Callable[[str], None] | None = None) -> Report:
+    """Run an experiment and report its table, data and plot."""
+    if experiment.runner is not None:
+        return experiment.runner(experiment, repeats, seed, progress)
+    results = run_experiment(experiment, repeats, seed, progress)
     data = {"experiment": experiment.name, "paper": experiment.paper, "repeats": repeats, "seed": seed,
             "conditions": [{**r.summary(), "runs": [run.to_dict() for run in r.runs]} for r in results]}
-    paths = [out / "results.json", out / "table.md", out / "plot.png"]
-    paths[0].write_text(json.dumps(data, indent=1) + "\n")
-    paths[1].write_text(table(experiment, results))
-    plot(experiment, results, paths[2])
-    return paths
+    return Report(table(experiment, results), data, lambda ax: _plot_times(experiment, results, ax))
 
 
-def plot(experiment: Experiment, results: list[ConditionResult], path: Path) -> None:
-    """Learning time (minutes, mean and deviation) per condition: bars, or curves over ``x`` for sweeps."""
+def write_outputs(experiment: Experiment, report: Report, out: Path) -> list[Path]:
+    """``results.json``, ``table.md`` and ``plot.png`` in ``out``."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
+    out.mkdir(parents=True, exist_ok=True)
+    paths = [out / "results.json", out / "table.md", out / "plot.png"]
+    paths[0].write_text(json.dumps(report.data, indent=1) + "\n")
+    paths[1].write_text(report.table)
     fig, ax = plt.subplots(figsize=(7, 4))
+    report.draw(ax)
+    ax.set_title(f"{experiment.paper}: {experiment.title}", fontsize=9)
+    fig.tight_layout()
+    fig.savefig(paths[2], dpi=100)
+    plt.close(fig)
+    return paths
+
+
+def _plot_times(experiment: Experiment, results: list[ConditionResult], ax: Any) -> None:
+    """Learning time (minutes, mean and deviation) per condition: bars, or curves over ``x`` for sweeps."""
     summaries = [r.summary() for r in results]
     minutes = [(s["mean_seconds"] or math.nan) / 60 for s in summaries]
     errors = [(s["std_seconds"] or 0.0) / 60 for s in summaries]
@@ -324,7 +333,85 @@ def plot(experiment: Experiment, results: list[ConditionResult], path: Path) -> 
         ax.set_xticks(range(len(summaries)), [s["label"] for s in summaries], rotation=15, ha="right",
                       fontsize=8)
     ax.set_ylabel("learning time (simulated minutes)")
-    ax.set_title(f"{experiment.paper}: {experiment.title}", fontsize=9)
-    fig.tight_layout()
-    fig.savefig(path, dpi=100)
-    plt.close(fig)
+
+
+ROUTES_001 = (("A", "B", "A"), ("C", "D", "C"), ("A", "D", "A"))
+"""Three return trips across the ``field`` map (the paper's solid, dashed and dotted curves)."""
+
+
+def _fig3_001(experiment: Experiment, repeats: int, seed: int, progress: Callable[[str], None] | None) -> Report:
+    """Experience increment over repeated trials from scratch, then after a disturbance (faster, wider turns)."""
+    trials, after = 15, 15
+    curves: dict[str, list[list[float]]] = {}
+    rows = []
+    for route in ROUTES_001:
+        label = "-".join(route)
+        for repeat in range(repeats):
+            env = GoalSeekingEnv(GoalSeeking(actions=navigator_actions(), route=route))
+            navigator = ReactiveNavigator(env)
+            first = run_trials(env, navigator, trials, seed=seed + repeat)
+            disturbed = GoalSeekingEnv(GoalSeeking(actions=navigator_actions(speed=6.0, turn=2.0), route=route))
+            navigator.groups = SonarGroups(disturbed.laser.angles, disturbed.settings.laser.max_range)
+            second = run_trials(disturbed, navigator, after, seed=seed + 1000 + repeat)
+            runs = first + second
+            curve = [100.0 * (1.0 - t.actions / first[0].actions) for t in runs]
+            curves.setdefault(label, []).append(curve)
+            rows.append({"route": label, "repeat": repeat, "actions": [t.actions for t in runs],
+                         "completed": [t.completed for t in runs], "categories": [t.categories for t in runs],
+                         "resets": [t.resets for t in runs]})
+            if progress is not None:
+                progress(f"{label} #{repeat + 1}: first trial {first[0].actions} actions, steady "
+                         f"{statistics.fmean(curve[trials - 5:trials]):.0f}%, after the disturbance "
+                         f"{curve[trials]:.0f}% then {statistics.fmean(curve[-5:]):.0f}%; categories "
+                         f"{first[-1].categories} then {second[-1].categories}")
+    head = ["Route", "N0 (actions)", "Trial 2", "Trial 5", "Steady (trials 11-15)", "First after disturbance",
+            "Steady after (26-30)", "Categories before", "after", "Completed"]
+    lines = [f"**{experiment.paper}: {experiment.title}**", "", "| " + " | ".join(head) + " |",
+             "|" + "---|" * len(head)]
+    for label, runs in curves.items():
+        mean = np.mean(runs, axis=0)
+        mine = [r for r in rows if r["route"] == label]
+        cells = [label, f"{statistics.fmean(r['actions'][0] for r in mine):.0f}", f"{mean[1]:.0f}%",
+                 f"{mean[4]:.0f}%", f"{mean[10:15].mean():.0f}%", f"{mean[15]:.0f}%", f"{mean[-5:].mean():.0f}%",
+                 f"{statistics.fmean(r['categories'][trials - 1] for r in mine):.1f}",
+                 f"{statistics.fmean(r['categories'][-1] for r in mine):.1f}",
+                 f"{100 * statistics.fmean(sum(r['completed']) / len(r['completed']) for r in mine):.0f}%"]
+        lines.append("| " + " | ".join(cells) + " |")
+    lines += ["", f"Means over {repeats} repeats. Experience increment: 100 (1 - N_n / N_0) %, N_n the actions of "
+              "trial n. Disturbance after trial 15: the tank drives 6 px/turn instead of 4 and turns 2 instead of "
+              "3 deg/turn. " + experiment.notes]
+
+    def draw(ax: Any) -> None:
+        for label, runs in curves.items():
+            ax.plot(range(1, trials + after + 1), np.mean(runs, axis=0), marker=".", label=label)
+        ax.axvline(trials + 0.5, color="grey", linestyle=":")
+        ax.set_xlabel("trial")
+        ax.set_ylabel("experience increment (% actions saved on trial 1)")
+        ax.legend()
+
+    data = {"experiment": experiment.name, "paper": experiment.paper, "repeats": repeats, "seed": seed,
+            "runs": rows}
+    return Report("\n".join(lines) + "\n", data, draw)
+
+
+EXPERIMENTS: dict[str, Experiment] = {
+    e.name: e for e in (
+        Experiment("000-table1", "Wall following with a fixed state grid: learning time per algorithm",
+                   "000 Table 1", _table1,
+                   "Fixed grid: the 002 paper's 320 hand-made states (the 000 paper used a 220-neuron SOM)."),
+        Experiment("000-fig2", "Wall following, Naive Q(lambda) + Fuzzy ART: learning time against vigilance",
+                   "000 Fig. 2", _fig2, "Paper: valid range about [0.900, 0.950], best about 0.9125; "
+                   "complement coding helps away from the best vigilance.", "vigilance"),
+        Experiment("000-table2", "Door traversal, Naive Q(lambda): fixed grid against Fuzzy ART",
+                   "000 Table 2", _table2, "Learned: 10 traversals in a row; the paper's fixed states are a SOM."),
+        Experiment("001-fig3", "Goal seeking, Fuzzy ART + associative memory: experience over trials",
+                   "001 Fig. 3", notes="Paper: after an unstable start (X) the increment settles at a steady "
+                   "level (Y); again after a disturbance, with more perceptual categories.", runner=_fig3_001),
+        Experiment("002-table2", "Wall following, SARSA(lambda): state space size", "002 Table 2", _table2_002),
+        Experiment("002-table3", "Wall following, SARSA(lambda): action set", "002 Table 3", _table3_002),
+        Experiment("002-table4", "Wall following, SARSA(lambda): reward function", "002 Table 4", _table4_002),
+        Experiment("002-fig8", "Wall following, SARSA(lambda): learning time against lambda", "002 Fig. 8",
+                   _fig8_002, "Paper: lambda 0.1 learned fastest and 0.5 slowest (average reward).", "lambda"),
+    )
+}
+"""The experiments ``tankarena experiment`` runs, by name."""

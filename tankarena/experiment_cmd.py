@@ -16,7 +16,7 @@ def experiment(
                                                   "[default: results/experiments/NAME].", show_default=False)] = None,
 ) -> None:
     """Run one of the robot-learning papers' experiments; print its table next to the paper's numbers."""
-    from brains.papers import EXPERIMENTS, run_experiment, write_outputs
+    from brains.papers import EXPERIMENTS, run, write_outputs
 
     if name == "list":
         for key, exp in EXPERIMENTS.items():
@@ -31,7 +31,7 @@ def experiment(
         raise typer.Exit(2)
     chosen = EXPERIMENTS[name]
     directory = out if out is not None else Path("results") / "experiments" / name
-    results = run_experiment(chosen, repeats, seed, progress=lambda line: typer.echo(line, err=True))
-    paths = write_outputs(chosen, results, directory, repeats, seed)
+    report = run(chosen, repeats, seed, progress=lambda line: typer.echo(line, err=True))
+    paths = write_outputs(chosen, report, directory)
     typer.echo(paths[1].read_text(), nl=False)
     typer.echo(f"wrote {', '.join(str(p) for p in paths)}")

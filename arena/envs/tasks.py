@@ -96,6 +96,9 @@ class TaskSettings:
     """See ``trap_turns``."""
     max_turns: int | None = None
     """Turns after which an episode is truncated (None: never)."""
+    collisions_fail: bool = True
+    """A collision ends the episode as a failure; False: the engine stops the tank and it goes on (counted in
+    ``info["collisions"]``)."""
 
     def __post_init__(self) -> None:
         if not self.actions:
@@ -181,6 +184,7 @@ class GoalSeeking(TaskSettings):
     actions: tuple[Motion, ...] = field(default_factory=steering_actions)
     turns_per_action: int = 1
     trap_turns: int = 0
+    collisions_fail: bool = False
     route: tuple[str, ...] = ("A", "B", "A")
     """The goals of a trial in order; the tank starts at the first."""
     time_limit: int = 6000
@@ -217,6 +221,8 @@ class TankTaskEnv(gymnasium.Env):
         """Turns in this episode."""
         self.total_turns = 0
         """Turns since the environment was made (learning time)."""
+        self.collisions = 0
+        """Collisions in this episode."""
         self._trail: list[tuple[float, float]] = []
         self._renderer: Any = None
 
@@ -244,6 +250,7 @@ class TankTaskEnv(gymnasium.Env):
         battle.start_round()
         self._battle = battle
         self.turns = 0
+        self.collisions = 0
         self._trail = [(start[0], start[1])]
         self._on_reset()
 
@@ -291,7 +298,9 @@ class TankTaskEnv(gymnasium.Env):
     def _turn_failure(self) -> str | None:
         limit = self.settings.collision_distance
         if self._controller.hit_wall or (limit is not None and self.clearance() < limit):
-            return "collision"
+            self.collisions += 1
+            if self.settings.collisions_fail:
+                return "collision"
         x, y, _ = self.position
         self._trail.append((x, y))
         window = self.settings.trap_turns
@@ -311,7 +320,7 @@ class TankTaskEnv(gymnasium.Env):
     def _info(self, failure: str | None, success: bool = False) -> dict[str, Any]:
         x, y, heading = self.position
         return {"failure": failure, "success": success, "turns": self.turns, "total_turns": self.total_turns,
-                "x": x, "y": y, "heading": heading}
+                "collisions": self.collisions, "x": x, "y": y, "heading": heading}
 
     # --- what each task defines ---------------------------------------------------------------------------------
     def _on_reset(self) -> None:
@@ -548,9 +557,10 @@ class GoalSeekingEnv(TankTaskEnv):
 
     ## Rewards and episode end
     The step's progress towards the current goal in px (the ``001`` profit before scaling); -1 on a failure
-    (a collision, or the trial not done within ``time_limit`` turns). Reaching a goal switches to the next one
-    of ``route``; reaching the last terminates with ``info["success"]``. ``info["goal_sector"]`` is the goal's
-    heading sector (0 dead ahead, clockwise, ``goal_sectors`` of them).
+    (the trial not done within ``time_limit`` turns). A collision stops the tank (the engine's obstacle rule)
+    and is counted in ``info["collisions"]``; with ``collisions_fail=True`` it is a failure instead. Reaching a
+    goal switches to the next one of ``route``; reaching the last terminates with ``info["success"]``.
+    ``info["goal_sector"]`` is the goal's heading sector (0 dead ahead, clockwise, ``goal_sectors`` of them).
 
     ## Version history
     - v0: first version.
