@@ -5,14 +5,14 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
-from tournament_helpers import comparable, small_config
+from tournament_helpers import HEALTHY, comparable, small_config
 
 from tournaments import RunOptions, run_tournament
 from tournaments.report import REPORT_MD, SUMMARY_CSV, SUMMARY_JSON
 
 
 def _summary(out: Path, **options: object) -> dict:
-    config = small_config("Spinner", "Turret", "Sniper")
+    config = small_config(*HEALTHY)
     run_tournament(config, out, RunOptions(**options))  # type: ignore[arg-type]
     return comparable(json.loads((out / SUMMARY_JSON).read_text()))
 
@@ -29,15 +29,15 @@ def test_serial_one_worker_and_two_workers_agree(tmp_path: Path) -> None:
 
 
 def test_another_seed_gives_other_results(tmp_path: Path) -> None:
-    first = run_tournament(small_config("Spinner", "Turret", seed=1, rounds=3), tmp_path / "a",
+    first = run_tournament(small_config("SpinBot", "Fire", seed=1, rounds=3), tmp_path / "a",
                            RunOptions(backend="serial"))
-    second = run_tournament(small_config("Spinner", "Turret", seed=2, rounds=3), tmp_path / "b",
+    second = run_tournament(small_config("SpinBot", "Fire", seed=2, rounds=3), tmp_path / "b",
                             RunOptions(backend="serial"))
     assert first.rows != second.rows
 
 
 def test_a_melee_puts_every_bot_in_every_battle(tmp_path: Path) -> None:
-    summary = run_tournament(small_config("Spinner", "Turret", "Sniper", mode="melee"), tmp_path,
+    summary = run_tournament(small_config(*HEALTHY, mode="melee"), tmp_path,
                              RunOptions(backend="serial"))
     assert summary.played_matches == 2 and summary.played_rounds == 2
     assert [row.rounds for row in summary.rows] == [2, 2, 2]

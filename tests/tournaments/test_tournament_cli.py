@@ -8,7 +8,6 @@ import sys
 from pathlib import Path
 
 import pytest
-from tournament_helpers import spec
 from typer.testing import CliRunner
 
 from tankarena.cli import app
@@ -27,11 +26,11 @@ def _run(*args: str) -> tuple[int, str]:
 
 
 @pytest.mark.parametrize(("args", "message"), [
-    (["tournament", "NoSuchBot", spec("Turret")], "NoSuchBot"),
-    (["tournament", spec("Spinner"), spec("Turret"), "--mode", "ladder"], "unknown mode 'ladder'"),
-    (["tournament", spec("Spinner"), spec("Turret"), "--backend", "gpu"], "unknown backend 'gpu'"),
-    (["tournament", spec("Spinner"), spec("Turret"), "--width", "50"], "width must be between"),
-    (["tournament", spec("Spinner")], "at least 2 bots"),
+    (["tournament", "NoSuchBot", "Fire"], "NoSuchBot"),
+    (["tournament", "SpinBot", "Fire", "--mode", "ladder"], "unknown mode 'ladder'"),
+    (["tournament", "SpinBot", "Fire", "--backend", "gpu"], "unknown backend 'gpu'"),
+    (["tournament", "SpinBot", "Fire", "--width", "50"], "width must be between"),
+    (["tournament", "SpinBot"], "at least 2 bots"),
     (["tournament", "--resume"], "--resume needs the --out"),
     (["report", "/nonexistent/dir"], "holds no tournament"),
 ])
@@ -45,10 +44,10 @@ def test_mistakes_get_one_line_and_a_non_zero_exit(args: list[str], message: str
 
 def test_report_rebuilds_the_summary_from_the_match_lines(tmp_path: Path) -> None:
     out = tmp_path / "t"
-    code, output = _run("tournament", spec("Spinner"), spec("Turret"), *SMALL, "--backend", "serial",
+    code, output = _run("tournament", "SpinBot", "Fire", *SMALL, "--backend", "serial",
                         "--out", str(out))
     assert code == 0, output
-    assert "Spinner" in output and "APS" in output
+    assert "SpinBot" in output and "APS" in output
     original = (out / SUMMARY_JSON).read_text()
     for name in (SUMMARY_JSON, SUMMARY_CSV, REPORT_MD):
         (out / name).unlink()
@@ -61,7 +60,7 @@ def test_report_rebuilds_the_summary_from_the_match_lines(tmp_path: Path) -> Non
 
 def test_resume_keeps_the_stored_settings_and_refuses_changed_ones(tmp_path: Path) -> None:
     out = tmp_path / "t"
-    assert _run("tournament", spec("Spinner"), spec("Turret"), *SMALL, "--backend", "serial",
+    assert _run("tournament", "SpinBot", "Fire", *SMALL, "--backend", "serial",
                 "--out", str(out))[0] == 0
     lines = (out / "matches.jsonl").read_text()
     code, output = _run("tournament", "--resume", "--out", str(out), "--backend", "serial")
@@ -69,7 +68,7 @@ def test_resume_keeps_the_stored_settings_and_refuses_changed_ones(tmp_path: Pat
     assert (out / "matches.jsonl").read_text() == lines                 # complete: nothing played again
     code, output = _run("tournament", "--resume", "--out", str(out), "--rounds", "5")
     assert code == 2 and "rounds: 5 here, 2 there" in output
-    code, output = _run("tournament", spec("Spinner"), spec("Turret"), *SMALL, "--out", str(out))
+    code, output = _run("tournament", "SpinBot", "Fire", *SMALL, "--out", str(out))
     assert code == 2 and "already holds a tournament" in output
     assert json.loads((out / SUMMARY_JSON).read_text())["matches"]["played"] == 2
 

@@ -12,12 +12,12 @@ from tournaments.store import ResultStore
 
 
 def test_broken_bots_are_recorded_and_the_rest_completes(tmp_path: Path) -> None:
-    config = small_config("Spinner", "Raiser", "Looper", "Hog", "Crasher", "Stuck", "Turret", mode="gauntlet",
-                          rounds=1)
+    config = small_config("SpinBot", *(spec(name) for name in ("Raiser", "Looper", "Hog", "Crasher", "Stuck")),
+                          "Fire", mode="gauntlet", rounds=1)
     options = RunOptions(backend="process", workers=2, memory_limit_mb=1024, match_timeout=4.0)
     summary = run_tournament(config, tmp_path, options)
 
-    records = {r.bots[1].rsplit(":", 1)[1]: r for r in ResultStore.open(tmp_path).records()}
+    records = {r.bots[1].rsplit(":", 1)[-1]: r for r in ResultStore.open(tmp_path).records()}
     assert len(records) == 6 and summary.complete
     raised = records["Raiser"]
     assert raised.ok and raised.faults[0].reason == "exception"
@@ -26,17 +26,17 @@ def test_broken_bots_are_recorded_and_the_rest_completes(tmp_path: Path) -> None
     assert records["Hog"].ok and "MemoryError" in records["Hog"].faults[0].detail
     assert not records["Crasher"].ok and "worker died: killed by SIGKILL" in (records["Crasher"].error or "")
     assert not records["Stuck"].ok and "timed out" in (records["Stuck"].error or "")
-    assert records["Turret"].ok and not records["Turret"].faults       # workers were replaced and went on
+    assert records["Fire"].ok and not records["Fire"].faults       # workers were replaced and went on
     assert {f.match for f in summary.failures} == {records["Crasher"].match, records["Stuck"].match}
     rows = {row.bot: row for row in summary.rows}
     assert rows[spec("Looper")].faults == {"hang": 1}
     assert rows[spec("Crasher")].failed_matches == 1 and rows[spec("Crasher")].rounds == 0
-    assert rows[spec("Spinner")].rounds == 4
+    assert rows["SpinBot"].rounds == 4
 
 
 def test_the_serial_backend_records_a_raising_bot(tmp_path: Path) -> None:
-    summary = run_tournament(small_config("Raiser", "Turret", rounds=1), tmp_path,
+    summary = run_tournament(small_config(spec("Raiser"), "Fire", rounds=1), tmp_path,
                              RunOptions(backend="serial"))
     assert summary.complete and not summary.failures
-    assert summary.rows[0].bot == spec("Turret")
+    assert summary.rows[0].bot == "Fire"
     assert summary.rows[1].faults["exception"] >= 1

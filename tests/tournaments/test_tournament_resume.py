@@ -10,7 +10,7 @@ import sys
 import time
 from pathlib import Path
 
-from tournament_helpers import comparable, small_config, spec
+from tournament_helpers import HEALTHY, comparable, small_config
 
 from tournaments import RunOptions, run_tournament
 from tournaments.match import failed_record
@@ -22,7 +22,7 @@ ROUNDS = 8
 
 
 def _command(out: Path, *extra: str) -> list[str]:
-    return [sys.executable, "-m", "tankarena", "tournament", spec("Spinner"), spec("Turret"), spec("Sniper"),
+    return [sys.executable, "-m", "tankarena", "tournament", *HEALTHY,
             "--rounds", str(ROUNDS), "--rounds-per-match", "1", "--seed", "7", "--width", "400", "--height",
             "400", "--turn-time-limit", "0", "--workers", "2", "--out", str(out), *extra]
 
@@ -50,7 +50,7 @@ def test_sigkill_then_resume_plays_only_the_missing_matches(tmp_path: Path) -> N
     assert after[:len(before)] == before                                  # nothing lost
     indices = [json.loads(line)["match"] for line in after]
     assert sorted(indices) == list(range(3 * ROUNDS))                     # nothing twice, nothing missing
-    clean = run_tournament(small_config("Spinner", "Turret", "Sniper", rounds=ROUNDS), tmp_path / "clean",
+    clean = run_tournament(small_config(*HEALTHY, rounds=ROUNDS), tmp_path / "clean",
                            RunOptions(backend="serial"))
     assert comparable(json.loads((out / SUMMARY_JSON).read_text())) == comparable(clean.to_dict())
 
@@ -72,7 +72,7 @@ def test_ctrl_c_keeps_every_finished_match_and_says_how_to_resume(tmp_path: Path
 
 
 def test_retry_failed_plays_failed_matches_again(tmp_path: Path) -> None:
-    config = small_config("Spinner", "Turret")
+    config = small_config("SpinBot", "Fire")
     run_tournament(config, tmp_path, RunOptions(backend="serial"))
     ResultStore.open(tmp_path).append(failed_record(config, schedule(config)[0], "worker died: killed"))
     resumed = run_tournament(None, tmp_path, RunOptions(backend="serial"), resume=True)

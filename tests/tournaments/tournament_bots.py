@@ -1,46 +1,11 @@
-"""Tiny bots for the tournament tests, loaded by path (``tests/tournaments/tournament_bots.py:Spinner``)."""
+"""Broken bots for the tournament tests, loaded by path (``tests/tournaments/tournament_bots.py:Raiser``)."""
 
 from __future__ import annotations
 
 import os
 import signal
 
-from bots import AdvancedRobot, Robot
-
-
-class Spinner(AdvancedRobot):
-    """Circles and fires hard at whatever it sees."""
-
-    def run(self) -> None:
-        while True:
-            self.set_turn_right(10000)
-            self.set_max_velocity(5)
-            self.ahead(10000)
-
-    def on_scanned_robot(self, event: object) -> None:
-        self.fire(3)
-
-
-class Turret(Robot):
-    """Sits still, sweeps its gun and fires small bullets."""
-
-    def run(self) -> None:
-        while True:
-            self.turn_gun_right(20)
-
-    def on_scanned_robot(self, event: object) -> None:
-        self.fire(1)
-
-
-class Sniper(Robot):
-    """Sits still and fires medium bullets."""
-
-    def run(self) -> None:
-        while True:
-            self.turn_gun_right(30)
-
-    def on_scanned_robot(self, event: object) -> None:
-        self.fire(2)
+from bots import Robot
 
 
 class Raiser(Robot):
