@@ -666,27 +666,31 @@ class Battle:
         self.space.move_tank(robot.index, robot.x, robot.y)
 
     def _check_wall_collision(self, robot: _RobotPeer, commands: Commands) -> None:
-        """Robocode 1.9.3.9's wall test: the first violated wall (an else-if chain), then a clamp of both axes."""
+        """Robocode's wall test (``RobotPeer.checkWallCollision``): every violated wall, the last one's bearing."""
         width, height = self.settings.width, self.settings.height
         x, y, heading = robot.x, robot.y, robot.heading
-        fix_x = fix_y = 0.0
+        if _HALF <= x <= width - _HALF and _HALF <= y <= height - _HALF:
+            return
+        fix_x = fix_y = angle = 0.0
+        if x > width - _HALF:
+            fix_x, angle = width - _HALF - x, _HALF_PI - heading
         if x < _HALF:
             fix_x, angle = _HALF - x, 3 * _HALF_PI - heading
-        elif x > width - _HALF:
-            fix_x, angle = width - _HALF - x, _HALF_PI - heading
-        elif y < _HALF:
-            fix_y, angle = _HALF - y, math.pi - heading
-        elif y > height - _HALF:
+        if y > height - _HALF:
             fix_y, angle = height - _HALF - y, -heading
-        else:
-            return
+        if y < _HALF:
+            fix_y, angle = _HALF - y, math.pi - heading
         self._add_event(robot, HitWallEvent(time=self.time, bearing_radians=rules.normal_relative_angle(angle)))
-        if heading % _HALF_PI != 0:
+        if math.fmod(heading, _HALF_PI) != 0:
             tan_heading = math.tan(heading)
             if fix_x == 0:
                 fix_x = fix_y * tan_heading
             elif fix_y == 0:
                 fix_y = fix_x / tan_heading
+            elif abs(fix_x / tan_heading) > abs(fix_y):
+                fix_y = fix_x / tan_heading
+            elif abs(fix_y * tan_heading) > abs(fix_x):
+                fix_x = fix_y * tan_heading
         robot.x = min(max(x + fix_x, _HALF), width - _HALF)
         robot.y = min(max(y + fix_y, _HALF), height - _HALF)
         if robot.kind.takes_wall_damage:
