@@ -11,7 +11,7 @@ from pathlib import Path
 from arena import BattleResults
 from bots import Robot, create_battle
 from tournaments.config import TournamentConfig
-from tournaments.record import BotTotals, Fault, MatchRecord, trim_detail
+from tournaments.record import Fault, MatchRecord, trim_detail
 from tournaments.schedule import Match
 
 BotResolver = Callable[[str], type[Robot]]
@@ -79,11 +79,7 @@ def _record(match: Match, specs: tuple[str, ...], names: list[str], results: Bat
             elapsed: float) -> MatchRecord:
     position = {name: i for i, name in enumerate(names)}
     rows = {row.name: row for row in results.robots}
-    totals = tuple(
-        BotTotals(row.total_score, row.survival, row.last_survivor_bonus, row.bullet_damage,
-                  row.bullet_kill_bonus, row.ram_damage, row.ram_kill_bonus, row.firsts, row.seconds,
-                  row.thirds)
-        for row in (rows[name] for name in names))
+    totals = tuple(rows[name] for name in names)
     faults = tuple(Fault(position[f.name], f.round, f.time, f.reason, trim_detail(f.detail))
                    for f in results.faults)
     return MatchRecord(

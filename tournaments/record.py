@@ -5,6 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Any, Literal
 
+from arena import RobotResult
 from arena.scoring import SCORE_COLUMNS
 
 Status = Literal["ok", "failed"]
@@ -13,23 +14,8 @@ MAX_DETAIL_CHARS = 2000
 """A fault's traceback is cut to its end: enough to see the cause, small enough for millions of lines."""
 
 
-@dataclass(frozen=True, slots=True)
-class BotTotals:
-    """One bot's Robocode score over a match, by component, and its placings."""
-
-    score: float
-    survival: float
-    last_survivor_bonus: float
-    bullet_damage: float
-    bullet_kill_bonus: float
-    ram_damage: float
-    ram_kill_bonus: float
-    firsts: int
-    seconds: int
-    thirds: int
-
-
-TOTALS_COLUMNS = ("score", *SCORE_COLUMNS, "firsts", "seconds", "thirds")
+TOTALS_COLUMNS = ("total_score", *SCORE_COLUMNS, "firsts", "seconds", "thirds")
+"""The summed columns of the engine's per-bot results (``arena.RobotResult``)."""
 
 
 @dataclass(frozen=True, slots=True)
@@ -64,7 +50,8 @@ class MatchRecord:
     turns: tuple[int, ...] = ()
     scores: tuple[tuple[float, ...], ...] = ()
     """Per round, each bot's round score in ``bots`` order."""
-    totals: tuple[BotTotals, ...] = ()
+    totals: tuple[RobotResult, ...] = ()
+    """Each bot's results row for the match (score components and placings), in ``bots`` order."""
     faults: tuple[Fault, ...] = ()
     elapsed: float = 0.0
     """Seconds the match took (the only field that differs between two runs of the same tournament)."""
@@ -86,7 +73,7 @@ class MatchRecord:
             "match": self.match, "bots": list(self.bots), "seed": self.seed, "first_round": self.first_round,
             "rounds": self.rounds, "status": self.status, "error": self.error, "winners": list(self.winners),
             "turns": list(self.turns), "scores": [list(s) for s in self.scores],
-            "totals": [{c: getattr(t, c) for c in TOTALS_COLUMNS} for t in self.totals],
+            "totals": [t.to_dict() for t in self.totals],
             "faults": [{"bot": f.bot, "round": f.round, "time": f.time, "reason": f.reason,
                         "detail": f.detail} for f in self.faults],
             "elapsed": round(self.elapsed, 4),
@@ -99,7 +86,7 @@ class MatchRecord:
             match=data["match"], bots=tuple(data["bots"]), seed=data["seed"], first_round=data["first_round"],
             rounds=data["rounds"], status=data["status"], error=data["error"], winners=tuple(data["winners"]),
             turns=tuple(data["turns"]), scores=tuple(tuple(s) for s in data["scores"]),
-            totals=tuple(BotTotals(**t) for t in data["totals"]),
+            totals=tuple(RobotResult(**t) for t in data["totals"]),
             faults=tuple(Fault(**f) for f in data["faults"]), elapsed=data.get("elapsed", 0.0))
 
 

@@ -186,8 +186,8 @@ def summarize(config: TournamentConfig, records: Iterable[MatchRecord]) -> Summa
             pair = pairs.setdefault(key, _PairTally())
             first, second = (slot_b, slot_a) if flip else (slot_a, slot_b)
             pair.rounds += len(record.winners)
-            pair.score[0] += record.totals[first].score
-            pair.score[1] += record.totals[second].score
+            pair.score[0] += record.totals[first].total_score
+            pair.score[1] += record.totals[second].total_score
             pair.wins[0] += sum(1 for w in record.winners if w == first)
             pair.wins[1] += sum(1 for w in record.winners if w == second)
         for round_scores in record.scores:
@@ -224,7 +224,7 @@ def _rows(bots: tuple[str, ...], tallies: list[_BotTally], cells: tuple[PairingC
             survival=average_percentage_score(100 * c.wins / c.rounds for c in mine),
             rating=rating.ordinal, rating_mu=rating.mu, rating_sigma=rating.sigma,
             rounds=tally.rounds, wins=tally.wins, win_rate=tally.wins / tally.rounds if tally.rounds else 0.0,
-            win_low=low, win_high=high, score=totals["score"], survival_score=totals["survival"],
+            win_low=low, win_high=high, score=totals["total_score"], survival_score=totals["survival"],
             **{c: totals[c] for c in SCORE_COLUMNS if c != "survival"},
             firsts=int(totals["firsts"]), seconds=int(totals["seconds"]), thirds=int(totals["thirds"]),
             pairings=len(mine), faults=dict(sorted(tally.faults.items())),

@@ -4,8 +4,9 @@ from __future__ import annotations
 
 import pytest
 
+from arena import RobotResult
 from tournaments import TournamentConfig, summarize
-from tournaments.record import BotTotals, MatchRecord
+from tournaments.record import MatchRecord
 from tournaments.schedule import schedule
 from tournaments.stats import pairing_win, percentage_score, wilson_interval
 
@@ -35,7 +36,8 @@ def test_percentage_score_and_pairing_wins() -> None:
 def _record(config: TournamentConfig, index: int, scores: list[float],
             winners: list[int | None]) -> MatchRecord:
     match = schedule(config)[index]
-    totals = tuple(BotTotals(s, 0, 0, s, 0, 0, 0, winners.count(i), 0, 0) for i, s in enumerate(scores))
+    totals = tuple(RobotResult(0, config.bots[b], s, 0, 0, s, 0, 0, 0, winners.count(i), 0, 0)
+                   for i, (b, s) in enumerate(zip(match.bots, scores, strict=True)))
     per_round = tuple(tuple(s / len(winners) for s in scores) for _ in winners)
     return MatchRecord(index, tuple(config.bots[i] for i in match.bots), match.seed, match.first_round,
                        match.rounds, "ok", winners=tuple(winners), turns=(100,) * len(winners),
