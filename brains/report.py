@@ -76,11 +76,11 @@ def _plots(histories: Sequence[LearnerHistory], directory: Path) -> list[tuple[s
     drawn: list[tuple[str, str]] = []
     trained = [h for h in histories if h.metrics]
 
-    def figure(name: str, title: str, ylabel: str, draw) -> None:  # noqa: ANN001 - a plotting callback
+    def figure(name: str, title: str, ylabel: str, draw, xlabel: str = "training round") -> None:  # noqa: ANN001
         fig, ax = plt.subplots(figsize=(7, 4))
         draw(ax)
         ax.set_title(title)
-        ax.set_xlabel("training round")
+        ax.set_xlabel(xlabel)
         ax.set_ylabel(ylabel)
         ax.grid(alpha=0.3)
         if ax.get_legend_handles_labels()[0]:
@@ -127,11 +127,11 @@ def _plots(histories: Sequence[LearnerHistory], directory: Path) -> list[tuple[s
             ax.plot(sorted(best), [best[k] for k in sorted(best)], linestyle="--", color="grey",
                     label="best validation RMS over step sizes and momenta")
             ax.axvline(chosen["hidden"], color="black", linewidth=0.8)
-            ax.set_xlabel("hidden neurons")
 
         fig_title = (f"{h.label}: RMS vs hidden neurons (step size {chosen['learning_rate']:g}, "
                      f"momentum {chosen['momentum']:g})")
-        figure(f"cv_rms_{len(drawn)}.png", fig_title, "RMS error", rms)
+        slug = "".join(c if c.isalnum() else "_" for c in h.label)
+        figure(f"cv_rms_{slug}.png", fig_title, "RMS error", rms, xlabel="hidden neurons")
     return drawn
 
 

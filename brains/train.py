@@ -253,9 +253,14 @@ class Evaluation:
 
 
 def evaluate(brain: Brain, opponent: Opponent, rounds: int, seed: int, name: str | None = None,
-             pilot: PilotSettings | None = None, max_turns_per_round: int | None = None) -> Evaluation:
-    """Play ``rounds`` greedy rounds (no learning, no exploration) in one battle seeded ``seed``."""
-    controller = BrainController(brain, pilot, name=name)
+             pilot: PilotSettings | None = None, max_turns_per_round: int | None = None,
+             keep_learning: bool = False) -> Evaluation:
+    """Play ``rounds`` greedy rounds (no exploration) in one battle seeded ``seed``.
+
+    The brain is frozen unless ``keep_learning``: then it learns from every transition as it plays, as the
+    study's robot did (it changes the brain in memory, not its file).
+    """
+    controller = BrainController(brain, pilot, name=name, learn=keep_learning)
     rewards: list[float] = []
     wins = 0
 

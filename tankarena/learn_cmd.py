@@ -202,7 +202,7 @@ def train_nn(
     target_sync: Annotated[int, typer.Option(help="Target network sync period in updates (0: none).")] = 100,
     adam: Annotated[bool, typer.Option(help="Refine with Adam instead of SGD with momentum.")] = False,
     refine_learning_rate: Annotated[float, typer.Option(
-        help="Online step size (0: keep the cross-validated one).")] = 0.001,
+        help="Online step size (0: keep the cross-validated one).")] = 0.0001,
     discount: Discount = 0.9,
     epsilon_start: EpsilonStart = 0.2,
     epsilon_end: EpsilonEnd = 0.05,
@@ -270,6 +270,8 @@ def compare(
         help="Write report.md and the study's plots into this directory.")] = None,
     baseline: Annotated[bool, typer.Option(
         help="Also evaluate an untrained table (greedy: always circle clockwise).")] = True,
+    keep_learning: Annotated[bool, typer.Option(
+        help="Greedy actions, but every brain keeps learning as it plays (as the study's robot did).")] = False,
 ) -> None:
     """Compare learned bots against one opponent: greedy win rates with 95% Wilson intervals."""
     import torch
@@ -295,7 +297,8 @@ def compare(
 
     rows = []
     for label, spec, brain in brains:
-        evaluation = evaluate(brain, opponent, rounds, seed, name=label, pilot=trained_pilot(brain))
+        evaluation = evaluate(brain, opponent, rounds, seed, name=label, pilot=trained_pilot(brain),
+                              keep_learning=keep_learning)
         low, high = wilson_interval(evaluation.wins, evaluation.rounds)
         rows.append(ComparisonRow(label, spec, rounds, evaluation.wins, (low, high), evaluation.mean_reward,
                                   evaluation.mean_turns, rounds / evaluation.seconds))
@@ -303,11 +306,12 @@ def compare(
                    f"95% CI [{low:.1%}, {high:.1%}]  mean reward {evaluation.mean_reward:+7.1f}  "
                    f"{rounds / evaluation.seconds:5.1f} rounds/s")
     if report is not None:
-        path = _write_report(report, rows, brains, opponent, rounds, seed)
+        path = _write_report(report, rows, brains, opponent, rounds, seed, keep_learning)
         typer.echo(f"report: {path}", err=True)
 
 
-def _write_report(directory: Path, rows: list, brains: list, opponent: str, rounds: int, seed: int) -> Path:
+def _write_report(directory: Path, rows: list, brains: list, opponent: str, rounds: int, seed: int,
+                  keep_learning: bool) -> Path:
     from brains.report import LearnerHistory, read_metrics, write_report
 
     histories = []
@@ -320,7 +324,8 @@ def _write_report(directory: Path, rows: list, brains: list, opponent: str, roun
         histories.append(LearnerHistory(label, read_metrics(path), pretraining.get("rows", []),
                                         pretraining.get("chosen")))
     command = "tankarena " + " ".join(shlex.quote(arg) for arg in sys.argv[1:])
-    notes = [f"Greedy policies (no exploration, no learning), {rounds} rounds each against {opponent}, "
+    mode = "still learning from every transition" if keep_learning else "no learning"
+    notes = [f"Greedy policies (no exploration, {mode}), {rounds} rounds each against {opponent}, "
              f"one battle seeded {seed} per learner. A win is the learner's WinEvent; intervals are 95% "
              "Wilson score intervals.",
              "Each learner's training is in its metrics file (a row per round); the plots come from them."]
