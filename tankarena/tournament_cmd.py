@@ -10,7 +10,7 @@ from typing import Annotated, Any
 
 import typer
 
-_SETTINGS_HELP = "the tournament's value when resuming, else"
+_STORED = "; with --resume: the stored value"
 
 
 def tournament(
@@ -18,37 +18,35 @@ def tournament(
         help="Bots: a built-in name, path/to/file.py:Class or module:Class (with --resume: the stored ones).",
         show_default=False)] = None,
     mode: Annotated[str | None, typer.Option(
-        help=f"round-robin, gauntlet (the first bot against the others) or melee "
-             f"[{_SETTINGS_HELP} round-robin]",
+        help=f"round-robin, gauntlet (the first bot against the others) or melee (default: round-robin{_STORED})",
         show_default=False)] = None,
     rounds: Annotated[int | None, typer.Option(
-        "--rounds", "-r", help=f"Rounds per pairing [{_SETTINGS_HELP} 10]", show_default=False)] = None,
+        "--rounds", "-r", help=f"Rounds per pairing (default: 10{_STORED})", show_default=False)] = None,
     seed: Annotated[int | None, typer.Option(
-        help=f"Tournament seed: the same seed gives the same results [{_SETTINGS_HELP} random]",
+        help=f"Tournament seed: the same seed gives the same results (default: random{_STORED})",
         show_default=False)] = None,
     width: Annotated[int | None, typer.Option(
-        help=f"Battlefield width (400-5000) [{_SETTINGS_HELP} 800]", show_default=False)] = None,
+        help=f"Battlefield width, 400-5000 (default: 800{_STORED})", show_default=False)] = None,
     height: Annotated[int | None, typer.Option(
-        help=f"Battlefield height (400-5000) [{_SETTINGS_HELP} 600]", show_default=False)] = None,
+        help=f"Battlefield height, 400-5000 (default: 600{_STORED})", show_default=False)] = None,
     gun_cooling_rate: Annotated[float | None, typer.Option(
-        help=f"Gun heat lost per turn [{_SETTINGS_HELP} 0.1]", show_default=False)] = None,
+        help=f"Gun heat lost per turn (default: 0.1{_STORED})", show_default=False)] = None,
     inactivity_time: Annotated[int | None, typer.Option(
-        help=f"Turns before the inactivity zap [{_SETTINGS_HELP} 450]", show_default=False)] = None,
+        help=f"Turns before the inactivity zap (default: 450{_STORED})", show_default=False)] = None,
     hide_enemy_names: Annotated[bool | None, typer.Option(
         "--hide-enemy-names/--show-enemy-names",
-        help=f"Robots see anonymous enemy names [{_SETTINGS_HELP} show]",
-        show_default=False)] = None,
+        help=f"Robots see anonymous enemy names (default: shown{_STORED})", show_default=False)] = None,
     turn_time_limit: Annotated[float | None, typer.Option(
         help=f"Seconds a bot may think per turn before it skips turns; 0: no limit, so that results do not "
-             f"depend on the machine's load [{_SETTINGS_HELP} 0.02]", show_default=False)] = None,
+             f"depend on the machine's load (default: 0.02{_STORED})", show_default=False)] = None,
     rounds_per_match: Annotated[int | None, typer.Option(
-        help=f"Rounds per match, the unit of work and of resuming [{_SETTINGS_HELP} 10]",
+        help=f"Rounds per match, the unit of work and of resuming (default: 10{_STORED})",
         show_default=False)] = None,
     workers: Annotated[int, typer.Option(help="Worker processes (or Ray CPUs).")] = os.cpu_count() or 1,
     backend: Annotated[str, typer.Option(help="serial, process or ray.")] = "process",
-    ray_address: Annotated[str | None, typer.Option(help="Ray cluster address [default: local]")] = None,
+    ray_address: Annotated[str | None, typer.Option(help="Ray cluster address (default: a local Ray).")] = None,
     out: Annotated[Path | None, typer.Option(
-        help="Results directory [default: results/MODE-DATE-TIME]", show_default=False)] = None,
+        help="Results directory (default: results/MODE-DATE-TIME).", show_default=False)] = None,
     resume: Annotated[bool, typer.Option(
         help="Finish the tournament in --out: play only its missing matches.")] = False,
     retry_failed: Annotated[bool, typer.Option(help="With --resume, play failed matches again too.")] = False,
