@@ -71,7 +71,7 @@ CASES: tuple[Case, ...] = (
         (Position(400, 150, 180), Position(600, 450, 0)),
         500,
         "AdvancedRobot arcs at speed 8 (setAhead + setTurnRight, waitFor TurnCompleteCondition); wall hits "
-        "and reversals (onHitWall -> setBack); fire(1) when scanning the duck.",
+        "and reversals (onHitWall -> setBack) from turn 36; fire(1) hits; it rams the duck at turn 410.",
     ),
     Case(
         "SpinBot",
@@ -189,9 +189,7 @@ def bullet_records(rec: RobocodeRecording) -> tuple[list[dict[str, object]], lis
                 )
             if b.state != BulletState.MOVING and b.id not in done:
                 done.add(b.id)
-                ended.append(
-                    {"turn": t.turn, "id": b.id, "state": b.state, "victim": b.victim, "x": b.x, "y": b.y}
-                )
+                ended.append({"turn": t.turn, "id": b.id, "state": b.state, "victim": b.victim, "x": b.x, "y": b.y})
     return created, ended
 
 
@@ -217,88 +215,136 @@ def events_summary(rec: RobocodeRecording) -> list[str]:
 
 
 def record(
-    case: Case, seed: int, tmp: Path, keep_xml: Path | None, tag: str, attempts: int = 3
+    case: Case, seed: int, tmp: Path, tag: str, attempts: int = 3
 ) -> tuple[RobocodeRecording, list[dict[str, object]], int]:
     """Run one case with one seed: (first round cut to case.turns, results table, full round length).
 
-    A run in which a robot skipped turns (the engine's CPU-time limit, e.g. on a loaded machine) is retried.
+    A run in which a robot skipped a turn within the extract (CPU-time limit, busy machine) is retried.
     """
     battle = tmp / f"{case.name}.battle"
     battle.write_text(battle_text(case))
     xml = tmp / f"{case.name}-{tag}.xml"
     results = tmp / f"{case.name}-{tag}.txt"
     for attempt in range(1, attempts + 1):
-        engine = run_robocode(battle, results, seed=seed, record_xml=xml, timeout=600)
+        run_robocode(battle, results, seed=seed, record_xml=xml, timeout=600)
         full = read_robocode_xml(xml)  # validates the whole file
         skipped = [
             f"turn {t.turn}: {r.short_name}: {r.output.strip()}"
-            for t in full.rounds[0].turns
+            for t in full.rounds[0].turns[: case.turns]
             for r in t.robots
             if r.output and "skipped" in r.output.lower()
         ]
-        problems = list(engine.warnings) + skipped
-        if not problems:
+        if not skipped:
             break
-        print(
-            f"  {case.name} seed {seed} attempt {attempt}: robots skipped turns: {problems[:3]}",
-            file=sys.stderr,
-        )
-    else:
-        raise RuntimeError(f"{case.name} seed {seed}: robots skipped turns in all {attempts} attempts")
+        print(f"  {case.name} seed {seed} attempt {attempt}: {skipped[:2]}", file=sys.stderr)
     rec = read_robocode_xml(xml, rounds=1, max_turns=case.turns)
-    if keep_xml is not None:
-        keep_xml.mkdir(parents=True, exist_ok=True)
-        shutil.copy(xml, keep_xml / xml.name)
-        shutil.copy(battle, keep_xml / battle.name)
     return rec, parse_results(results.read_text()), len(full.rounds[0].turns)
 
 
+@dataclass(frozen=True)
+class Run:
+    """One recorded run of a case."""
+
+    seed: int
+    rec: RobocodeRecording
+    results: list[dict[str, object]]
+    round_length: int
+
+
+def _groups(runs: Sequence[Run]) -> list[list[Run]]:
+    """Runs grouped by identical extracts, largest group first (ties: the group of the first run)."""
+    groups: list[list[Run]] = []
+    for r in runs:
+        for g in groups:
+            if same(g[0], r):
+                g.append(r)
+                break
+        else:
+            groups.append([r])
+    return sorted(groups, key=lambda g: -len(g))
+
+
+def same(a: Run, b: Run) -> bool:
+    """True if two runs agree on every robot field and bullet over the extract."""
+    return first_difference(a.rec, b.rec)[0] is None
+
+
 def make_fixture(case: Case, seeds: Sequence[int], keep_xml: Path | None) -> dict[str, object]:
-    """Record a case with all seeds and build its fixture dict."""
+    """Record a case with all seeds and build its fixture dict from the trace most runs agree on.
+
+    The primary seed runs twice, the others once. A run that disagrees with the majority is rerun with its
+    seed: if the rerun agrees with the majority the difference was a timing glitch (a robot thread answering
+    late on a busy machine), if it reproduces the difference the seed, i.e. the random processing order, matters.
+    """
     primary = seeds[0]
+    notes: list[str] = []
+    order_turns: set[int] = set()
     with tempfile.TemporaryDirectory(prefix=f"trace_{case.name}_") as tmp_name:
         tmp = Path(tmp_name)
-        main, results, round_length = record(case, primary, tmp, keep_xml, f"seed{primary}")
-        repeat = record(case, primary, tmp, None, f"seed{primary}-repeat")[0]
-        others = {s: record(case, s, tmp, None, f"seed{s}")[0] for s in seeds[1:]}
-    notes: list[str] = []
-    first_rep, _ = first_difference(main, repeat)
-    notes.append(
-        f"Repeat run with seed {primary}: "
-        + (
-            "identical over the extract."
-            if first_rep is None
-            else f"differs from turn {first_rep} (timing?)."
+        counter = iter(range(10_000))
+
+        def run(seed: int) -> Run:
+            rec, results, length = record(case, seed, tmp, f"seed{seed}-{next(counter)}")
+            return Run(seed, rec, results, length)
+
+        runs = [run(primary), run(primary)] + [run(s) for s in seeds[1:]]
+        for _ in range(3):  # make sure some trace is shared by at least two runs
+            groups = _groups(runs)
+            if len(groups[0]) >= 2:
+                break
+            runs.append(run(primary))
+        groups = _groups(runs)
+        majority = groups[0]
+        best = next((r for r in majority if r.seed == primary), majority[0])
+        agree = sorted({r.seed for r in majority})
+        notes.append(
+            f"{len(majority)} of {len(runs)} runs (seeds {', '.join(map(str, agree))}) agree over the extract; "
+            "the fixture is that trace."
         )
-    )
-    order_turns: set[int] = set()
-    for s, rec in others.items():
-        first, diff = first_difference(main, rec)
-        if first is None:
+        for other in [r for r in runs if r not in majority]:
+            first, diff = first_difference(best.rec, other.rec)
+            again = run(other.seed)
+            if same(again, best):
+                notes.append(
+                    f"A seed-{other.seed} run differed from turn {first} but its rerun matched: a timing glitch "
+                    "(a robot thread answering late), not the processing order."
+                )
+            elif same(again, other):
+                order_turns.update(diff)
+                notes.append(
+                    f"Seed {other.seed} reproducibly differs from the fixture at {len(diff)} turns, first at "
+                    f"turn {first}: Robocode's random processing order matters there."
+                )
+            else:
+                notes.append(
+                    f"A seed-{other.seed} run differed from turn {first} and its rerun differed again: timing glitches."
+                )
+        if not order_turns:
             notes.append(
-                f"Seed {s}: identical to seed {primary} over the extract (no order-dependent turns)."
+                f"No order-dependent turns found: seeds {', '.join(map(str, seeds))} give the same trace "
+                "over the extract."
             )
-        else:
-            order_turns.update(diff)
-            notes.append(
-                f"Seed {s}: differs from seed {primary} at {len(diff)} turns, first at turn {first}: "
-                "Robocode's random processing order (bullets, robot moves, scans) matters there."
-            )
-    turns = main.rounds[0].turns
+        if keep_xml is not None:
+            keep_xml.mkdir(parents=True, exist_ok=True)
+            for xml in tmp.glob("*.xml"):
+                shutil.copy(xml, keep_xml / xml.name)
+            for battle in tmp.glob("*.battle"):
+                shutil.copy(battle, keep_xml / battle.name)
+        results, round_length, fixture_seed = best.results, best.round_length, best.seed
+    main_rec = best.rec
+    turns = main_rec.rounds[0].turns
     t0 = turns[0]
     for i, p in enumerate(case.positions):
         r = t0.robots[i]
         if (r.x, r.y) != (p.x, p.y):
-            notes.append(
-                f"Warning: robot {i} started at ({r.x}, {r.y}), not at the requested ({p.x}, {p.y})."
-            )
-    created, ended = bullet_records(main)
-    s = main.settings
+            notes.append(f"Warning: robot {i} started at ({r.x}, {r.y}), not at the requested ({p.x}, {p.y}).")
+    created, ended = bullet_records(main_rec)
+    s = main_rec.settings
     return {
         "case": case.name,
         "description": case.description,
         "source": "real Robocode 1.9.3.9 (Debian) -recordXML; regenerate: tests/conformance/record_traces.py",
-        "seed": primary,
+        "seed": fixture_seed,
         "seeds_compared": list(seeds),
         "settings": {
             "width": s.width,
@@ -307,10 +353,14 @@ def make_fixture(case: Case, seeds: Sequence[int], keep_xml: Path | None) -> dic
             "gun_cooling_rate": s.gun_cooling_rate,
             "inactivity_time": s.inactivity_time,
         },
-        "robots": list(main.robot_names),
+        "robots": list(main_rec.robot_names),
         "initial_positions": [[p.x, p.y, p.heading] for p in case.positions],
         "units": "x, y in pixels (origin bottom-left, y up); headings in radians (0 = north, clockwise), "
-        "as recorded; values are end-of-turn states; turn 0 = the start positions",
+        "as recorded; each row is the end-of-turn state; turn 0 = the start positions",
+        "bullet_notes": "bullets_created: first turn a bullet is recorded (it has moved one step from "
+        "'origin', the owner's position at the end of the previous turn; heading derived from that step). "
+        "bullets_ended: first non-MOVING state; for HIT_VICTIM, x, y is Robocode's paint position (victim's "
+        "end-of-turn position + impact offset), not the impact point",
         "round": 0,
         "round_length": round_length,
         "extract_turns": len(turns),
@@ -318,7 +368,7 @@ def make_fixture(case: Case, seeds: Sequence[int], keep_xml: Path | None) -> dic
         "turns": [{"turn": t.turn, "robots": [robot_row(t, i) for i in range(len(t.robots))]} for t in turns],
         "bullets_created": created,
         "bullets_ended": ended,
-        "robot_events": events_summary(main),
+        "robot_events": events_summary(main_rec),
         "order_dependent_turns": sorted(order_turns),
         "notes": notes,
         "final_results": results,
