@@ -330,9 +330,10 @@ def _builtins() -> None:
         "name": "room", "width": 600, "height": 400,
         "description": "A room for wall following: straight walls, concave corners and a block standing out "
                        "from the bottom wall (two convex corners); the closet at the top right is a third "
-                       "block.",
+                       "block. The tank starts near a wall.",
         "obstacles": [_rect(250, 0, 390, 120), *closet],
-        "starts": [[60, 60, 200, 340], [240, 180, 520, 320]], "parking": parking,
+        "starts": [[40, 60, 80, 340], [60, 320, 500, 360], [520, 60, 560, 300], [60, 40, 210, 80],
+                   [430, 40, 540, 80], [250, 160, 390, 190]], "parking": parking,
     }
     closet, parking = _closet(600, 400)
     BUILTIN_MAPS["door"] = {

@@ -13,7 +13,7 @@ import json
 import math
 import statistics
 from collections.abc import Callable
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
@@ -57,7 +57,11 @@ SARSA_002 = TraceSettings("sarsa", learning_rate=0.2, discount=0.9, trace_decay=
 EXPLORATION = EpsilonSchedule(((0, 0.05), (3000, 0.01), (8000, 0.0)))
 """A decaying greedy threshold, piecewise over decisions as the ``002`` paper's."""
 WALL_CRITERION = LearnedCriterion(turns_without_failure=2000, budget=150_000)
-"""Wall following is learned after 2,000 turns (200 s) without a failure: about four laps of the room."""
+"""Wall following is learned after 2,000 turns (200 s) without a failure: about four laps of the room, over at
+least four starts (:data:`WALL_TASK` ends an episode after 500 turns)."""
+WALL_TASK = WallFollowing(max_turns=500)
+"""Wall following in the room, each episode at most 500 turns, so that a learned policy has worked from several
+starts."""
 DOOR_CRITERION = LearnedCriterion(turns_without_failure=None, successes_in_a_row=10, budget=200_000)
 """Door traversal is learned after 10 traversals in a row from random starts."""
 
@@ -98,6 +102,8 @@ class Experiment:
     conditions: Callable[[], list[Condition]] = list
     notes: str = ""
     x_label: str = ""
+    success_label: str = "Greedy: 2,000 turns without failure"
+    """What the greedy test after learning counts as a success (the table's column)."""
     runner: Callable[[Experiment, int, int, Callable[[str], None] | None], Report] | None = None
     """Runs the experiment itself (``repeats``, ``seed``, ``progress``) instead of training ``conditions``."""
 
@@ -128,7 +134,7 @@ class SixSectors:
 def _wall(agent: Callable[[WallFollowingEnv], Agent], task: WallFollowing | None = None,
           criterion: LearnedCriterion = WALL_CRITERION) -> Callable[[], Setup]:
     def build() -> Setup:
-        env = WallFollowingEnv(task or WallFollowing())
+        env = WallFollowingEnv(task or WALL_TASK)
         return env, agent(env), criterion
     return build
 
@@ -195,13 +201,13 @@ def _table2_002() -> list[Condition]:
 
 
 def _table3_002() -> list[Condition]:
-    six = WallFollowing(actions=paper_actions(count=6))
+    six = replace(WALL_TASK, actions=paper_actions(count=6))
     return [Condition("8 actions (default)", _wall(_wall_agent(_sarsa())), {"time": "7:06", "steps": "2616"}),
             Condition("6 actions", _wall(_wall_agent(_sarsa()), six), {"time": "14:10", "steps": "5674"})]
 
 
 def _table4_002() -> list[Condition]:
-    return [Condition(f"{label}", _wall(_wall_agent(_sarsa()), WallFollowing(reward=reward)),  # type: ignore[arg-type]
+    return [Condition(f"{label}", _wall(_wall_agent(_sarsa()), replace(WALL_TASK, reward=reward)),  # type: ignore[arg-type]
                       {"time": time})
             for label, reward, time in (("{-1, 0} (default)", "default", "7:06"),
                                         ("{-1, 0, +1}", "plus", "23:03"),
@@ -228,6 +234,7 @@ class ConditionResult:
     condition: Condition
     runs: list[LearningRun]
     greedy_success: list[float]
+    greedy_collision_free: list[float]
 
     @property
     def learned(self) -> list[LearningRun]:
@@ -242,6 +249,8 @@ class ConditionResult:
                 "mean_turns": statistics.fmean([r.turns for r in self.learned]) if times else None,
                 "mean_states": statistics.fmean([r.states for r in self.runs]),
                 "greedy_success": statistics.fmean(self.greedy_success) if self.greedy_success else None,
+                "greedy_collision_free": (statistics.fmean(self.greedy_collision_free)
+                                          if self.greedy_collision_free else None),
                 "x": self.condition.x, "group": self.condition.group, "paper": self.condition.paper}
 
 
@@ -250,25 +259,29 @@ def run_experiment(experiment: Experiment, repeats: int, seed: int,
     """Train every condition ``repeats`` times; after each run that learned, test the greedy policy."""
     results = []
     for condition in experiment.conditions():
-        runs, greedy = [], []
+        runs, greedy, safe = [], [], []
         for repeat in range(repeats):
             env, agent, criterion = condition.build()
             run = train(env, agent, criterion, seed + repeat)
             runs.append(run)
             if run.learned:
-                episodes, turns = (20, 1500) if isinstance(env, DoorTraversalEnv) else (3, 2000)
-                greedy.append(evaluate(env, agent, episodes, turns, seed + 10_000 + repeat).success_rate)
+                episodes, turns = (20, 1500) if isinstance(env, DoorTraversalEnv) else (5, 2000)
+                test_env = type(env)(replace(env.settings, max_turns=None))
+                outcome = evaluate(test_env, agent, episodes, turns, seed + 10_000 + repeat)
+                greedy.append(outcome.success_rate)
+                safe.append(outcome.collision_free)
             if progress is not None:
                 progress(f"{condition.label} #{repeat + 1}: {'learned' if run.learned else 'not learned'} in "
                          f"{clock(run.seconds)} ({run.turns} turns, {run.states} states)")
-        results.append(ConditionResult(condition, runs, greedy))
+        results.append(ConditionResult(condition, runs, greedy, safe))
     return results
 
 
 def table(experiment: Experiment, results: list[ConditionResult], seconds_per_turn: float = 0.1) -> str:
     """A markdown table: our learning time (mean and deviation), learned share and states, the paper's."""
-    paper_columns = sorted({k for r in results for k in r.condition.paper})
-    head = ["Condition", "Learning time", "Std. deviation", "Learned", "States", "Greedy success",
+    paper_columns = list(dict.fromkeys(k for r in results for k in r.condition.paper))
+    head = ["Condition", "Learning time", "Std. deviation", "Learned", "States", experiment.success_label,
+            "without collision",
             *[f"Paper: {c}" for c in paper_columns]]
     lines = [f"**{experiment.paper}: {experiment.title}**", "", "| " + " | ".join(head) + " |",
              "|" + "---|" * len(head)]
@@ -277,12 +290,15 @@ def table(experiment: Experiment, results: list[ConditionResult], seconds_per_tu
         mean = clock(s["mean_seconds"]) if s["mean_seconds"] is not None else "NA"
         std = clock(s["std_seconds"]) if s["std_seconds"] is not None else "NA"
         success = f"{100 * s['greedy_success']:.0f}%" if s["greedy_success"] is not None else "-"
-        cells = [s["label"], mean, std, f"{s['learned']}/{s['runs']}", f"{s['mean_states']:.1f}", success,
+        safe = f"{100 * s['greedy_collision_free']:.0f}%" if s["greedy_collision_free"] is not None else "-"
+        cells = [s["label"], mean, std, f"{s['learned']}/{s['runs']}", f"{s['mean_states']:.1f}", success, safe,
                  *[result.condition.paper.get(c, "") for c in paper_columns]]
         lines.append("| " + " | ".join(cells) + " |")
     lines.append("")
     lines.append(f"Learning time: simulated time to the learned criterion ({seconds_per_turn} s per turn), mean "
-                 "over the runs that learned. " + experiment.notes)
+                 "over the runs that learned. Greedy: the learned policy without exploration or learning from new "
+                 "random starts (wall following: 5 runs of 2,000 turns; doors: 20 starts), averaged over the runs "
+                 "that learned. " + experiment.notes)
     return "\n".join(lines) + "\n"
 
 
@@ -403,7 +419,8 @@ EXPERIMENTS: dict[str, Experiment] = {
                    "000 Fig. 2", _fig2, "Paper: valid range about [0.900, 0.950], best about 0.9125; "
                    "complement coding helps away from the best vigilance.", "vigilance"),
         Experiment("000-table2", "Door traversal, Naive Q(lambda): fixed grid against Fuzzy ART",
-                   "000 Table 2", _table2, "Learned: 10 traversals in a row; the paper's fixed states are a SOM."),
+                   "000 Table 2", _table2, "Learned: 10 traversals in a row; the paper's fixed states are a SOM.",
+                   success_label="Greedy: doors passed"),
         Experiment("001-fig3", "Goal seeking, Fuzzy ART + associative memory: experience over trials",
                    "001 Fig. 3", notes="Paper: after an unstable start (X) the increment settles at a steady "
                    "level (Y); again after a disturbance, with more perceptual categories.", runner=_fig3_001),

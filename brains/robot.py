@@ -163,12 +163,14 @@ class LearningRun:
     """States the state builder had at the end (Fuzzy ART: categories created)."""
     episode_turns: list[int]
     """Turns of each episode, in order (learning curves)."""
+    outcomes: list[str]
+    """How each episode ended: ``"success"``, a failure's name, ``"truncated"`` or ``"learned"``."""
 
     def to_dict(self) -> dict[str, Any]:
         """JSON-able."""
         return {"learned": self.learned, "turns": self.turns, "seconds": self.seconds,
                 "decisions": self.decisions, "episodes": self.episodes, "failures": self.failures,
-                "states": self.states, "episode_turns": self.episode_turns}
+                "states": self.states, "episode_turns": self.episode_turns, "outcomes": self.outcomes}
 
 
 def train(env: TankTaskEnv, agent: Agent, criterion: LearnedCriterion, seed: int) -> LearningRun:
@@ -184,6 +186,7 @@ def train(env: TankTaskEnv, agent: Agent, criterion: LearnedCriterion, seed: int
     decisions = episodes = streak = successes = 0
     failures: dict[str, int] = {}
     episode_turns: list[int] = []
+    outcomes: list[str] = []
     start_turns = env.total_turns
     learned = False
     first = True
@@ -211,14 +214,16 @@ def train(env: TankTaskEnv, agent: Agent, criterion: LearnedCriterion, seed: int
                 break
             state, action = next_state, next_action
         episode_turns.append(env.turns)
-        if info["failure"] is not None:
-            failures[info["failure"]] = failures.get(info["failure"], 0) + 1
+        failure = info["failure"]
+        if failure is not None:
+            failures[failure] = failures.get(failure, 0) + 1
+        outcomes.append(failure or ("success" if info["success"] else "learned" if learned else "truncated"))
         successes = successes + 1 if info["success"] else 0
         if criterion.successes_in_a_row is not None and successes >= criterion.successes_in_a_row:
             learned = True
     turns = env.total_turns - start_turns
     return LearningRun(learned, turns, env.settings.seconds(turns), decisions, episodes, failures,
-                       agent.states.n_states, episode_turns)
+                       agent.states.n_states, episode_turns, outcomes)
 
 
 @dataclass
@@ -232,12 +237,20 @@ class Evaluation:
 
     @property
     def success_rate(self) -> float:
-        """Share of episodes that succeeded."""
+        """Share of episodes that succeeded (wall following: lasted ``max_turns`` without a failure)."""
         return self.successes / self.episodes if self.episodes else 0.0
+
+    @property
+    def collision_free(self) -> float:
+        """Share of episodes without a collision."""
+        return 1.0 - self.failures.get("collision", 0) / self.episodes if self.episodes else 0.0
 
 
 def evaluate(env: TankTaskEnv, agent: Agent, episodes: int, max_turns: int, seed: int) -> Evaluation:
-    """Run the greedy policy (no learning, no new states) for ``episodes`` episodes of at most ``max_turns``."""
+    """Run the greedy policy (no learning, no new states) for ``episodes`` episodes of at most ``max_turns``.
+
+    Pass an environment without a shorter ``max_turns`` of its own (wall following succeeds by lasting).
+    """
     failures: dict[str, int] = {}
     successes = 0
     lengths = []
@@ -258,7 +271,6 @@ def evaluate(env: TankTaskEnv, agent: Agent, episodes: int, max_turns: int, seed
         survived = info["failure"] is None and env.turns >= max_turns
         successes += bool(info["success"] or (survived and isinstance(env, WallFollowingEnv)))
     return Evaluation(episodes, successes, failures, lengths)
-
 
 
 def _known_state(states: StateBuilder, inputs: np.ndarray) -> int | None:

@@ -173,6 +173,9 @@ class DoorTraversal(TaskSettings):
     """How far past the door's line the centre must get."""
     time_limit: int = 1500
     """Turns within which the door must be passed, else the episode fails (reward -1)."""
+    success_reward: float = 1.0
+    """Reward for passing the door (0: only failures teach, and an unexplored action looks as good as the
+    door to an optimistic learner)."""
 
 
 @dataclass(frozen=True)
@@ -514,8 +517,9 @@ class DoorTraversalEnv(TankTaskEnv):
 
     ## Rewards and episode end
     0 per step; -1 and terminated on a failure: a collision, trapped, or the door not passed within
-    ``time_limit`` turns ("slow"). Terminated with ``info["success"]`` once the centre is ``beyond`` px past
-    the door's line (reward 0: for time-before-failure learning, a success is a state that never fails).
+    ``time_limit`` turns ("slow"). Terminated with ``info["success"]`` and ``success_reward`` (+1) once the
+    centre is ``beyond`` px past the door's line (for time-before-failure learning any reward >= 0 is no
+    failure: a success is a state that never fails).
 
     ## Version history
     - v0: first version.
@@ -544,7 +548,8 @@ class DoorTraversalEnv(TankTaskEnv):
     def _outcome(self, failure: str | None) -> tuple[float, bool]:
         if failure:
             return -1.0, False
-        return 0.0, self._turn_success()
+        success = self._turn_success()
+        return (self.task.success_reward if success else 0.0), success
 
 
 class GoalSeekingEnv(TankTaskEnv):
