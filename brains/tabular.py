@@ -14,15 +14,21 @@ ART, :mod:`brains.fuzzy_art`) adds states:
 
 States are plain integers (rows of the table); actions are ``range(n_actions)``. Traces are kept sparse (a
 dict of the cells whose trace is above ``trace_cutoff``), so an update costs as many cells as are eligible.
+:class:`TraceBrain` puts any of the rules behind the duel's :class:`brains.base.Brain` protocol.
 """
 
 from __future__ import annotations
 
+import json
 import math
-from dataclasses import dataclass
+import zipfile
+from dataclasses import asdict, dataclass
+from pathlib import Path
 from typing import Literal
 
 import numpy as np
+
+from brains.base import BrainFileError, StateLayout, Transition
 
 Algorithm = Literal["q-learning", "watkins", "naive", "sarsa", "tbf"]
 ALGORITHMS: tuple[str, ...] = ("q-learning", "watkins", "naive", "sarsa", "tbf")
@@ -227,3 +233,92 @@ class TabularLearner:
         """The table as plain arrays (for ``np.savez``)."""
         return {"q": self.q.copy()}
 
+
+
+class TraceBrain:
+    """Any :class:`TabularLearner` rule as a :class:`brains.base.Brain`, so it can fly the tank duel's pilot.
+
+    States are the duel's raw feature vectors, quantised by ``layout``; a ``done`` transition ends the
+    episode's traces. Saved as a pickle-free ``.npz`` (``TraceBrain.load`` reads it back).
+
+    >>> from brains.pilot import STUDY_LAYOUT                                      # doctest: +SKIP
+    >>> brain = TraceBrain(STUDY_LAYOUT, 4, TraceSettings("watkins"))               # doctest: +SKIP
+    >>> train_online(brain, TrainSettings(opponent="SpinBot", rounds=200), out)    # doctest: +SKIP
+    """
+
+    kind = "trace"
+
+    def __init__(self, layout: StateLayout, n_actions: int, settings: TraceSettings | None = None,
+                 rng: np.random.Generator | None = None) -> None:
+        self.layout = layout
+        self.n_actions = n_actions
+        self.table = TabularLearner(n_actions, settings, rng, n_states=layout.n_states)
+        self.rounds_trained = 0
+        self.training: dict = {}
+
+    @property
+    def epsilon(self) -> float:
+        """Exploration rate of ``act(..., explore=True)``."""
+        return self.table.epsilon
+
+    @epsilon.setter
+    def epsilon(self, value: float) -> None:
+        self.table.epsilon = value
+
+    @property
+    def rng(self) -> np.random.Generator:
+        """The learner's random generator."""
+        return self.table.rng
+
+    @rng.setter
+    def rng(self, value: np.random.Generator) -> None:
+        self.table.rng = value
+
+    def q_values(self, state: np.ndarray) -> np.ndarray:
+        """The action values of a raw state."""
+        return self.table.values(self.layout.index(state))
+
+    def act(self, state: np.ndarray, explore: bool = False) -> int:
+        """Greedy, or epsilon-greedy when ``explore``."""
+        return self.table.act(self.layout.index(state), explore)
+
+    def learn(self, transition: Transition) -> float:
+        """One update of the rule; the traces end with a ``done`` transition."""
+        error = self.table.update(self.layout.index(transition.state), transition.action, transition.reward,
+                                  self.layout.index(transition.next_state), transition.next_action,
+                                  transition.done)
+        if transition.done:
+            self.table.start_episode()
+        return error
+
+    def save(self, path: Path) -> None:
+        """Write the table and its description as ``.npz``."""
+        path = Path(path)
+        path.parent.mkdir(parents=True, exist_ok=True)
+        meta = {"format": TRACE_FORMAT, "layout": self.layout.to_dict(), "settings": asdict(self.table.settings),
+                "n_actions": self.n_actions, "rounds_trained": self.rounds_trained, "training": self.training}
+        tmp = path.with_name(path.name + ".tmp.npz")
+        np.savez_compressed(tmp, q=self.table.q, meta=np.array(json.dumps(meta)))
+        tmp.replace(path)
+
+    @classmethod
+    def load(cls, path: Path, rng: np.random.Generator | None = None) -> TraceBrain:
+        """Read a brain :meth:`save` wrote."""
+        path = Path(path)
+        try:
+            with np.load(path, allow_pickle=False) as data:
+                q, meta = data["q"], json.loads(str(data["meta"]))
+        except (OSError, KeyError, ValueError, zipfile.BadZipFile) as exc:
+            raise BrainFileError(f"{path} is not a tankarena trace-learner file (.npz): {exc}") from None
+        if meta.get("format") != TRACE_FORMAT:
+            raise BrainFileError(f"{path} has format {meta.get('format')!r}, not {TRACE_FORMAT!r}")
+        brain = cls(StateLayout.from_dict(meta["layout"]), int(meta["n_actions"]),
+                    TraceSettings(**meta["settings"]), rng)
+        brain.table.q = q.astype(np.float64)
+        brain.rounds_trained = int(meta.get("rounds_trained", 0))
+        brain.training = dict(meta.get("training", {}))
+        return brain
+
+
+TRACE_FORMAT = "tankarena-trace-1"
+"""The format tag of :class:`TraceBrain` files."""

@@ -107,3 +107,20 @@ def test_grid_states_number_cells_in_c_order() -> None:
     assert [grid.index(v) for v in ((0.5, 0.5), (0.5, 1.5), (0.5, 9.0), (3.0, 0.0))] == [0, 1, 2, 3]
     assert STUDY_320.n_states == 320 and STUDY_4096.n_states == 4096
     assert GridStates.uniform(2, 4).index((0.3, 0.9)) == 1 * 4 + 3
+
+
+def test_any_rule_flies_the_duel_as_a_brain(tmp_path) -> None:  # noqa: ANN001 - pytest fixture
+    from brains.base import Brain
+    from brains.pilot import STUDY_LAYOUT
+    from brains.tabular import TraceBrain
+    from brains.train import Exploration, TrainSettings, evaluate, train_online
+
+    brain = TraceBrain(STUDY_LAYOUT, 4, TraceSettings("watkins", learning_rate=0.1))
+    assert isinstance(brain, Brain)
+    settings = TrainSettings(opponent="SittingDuck", rounds=3, seed=1, exploration=Exploration(0.5, 0.1),
+                             max_turns_per_round=300, checkpoint_every=3)
+    train_online(brain, settings, tmp_path / "watkins.npz")
+    assert brain.rounds_trained == 3 and np.count_nonzero(brain.table.q) > 0
+    loaded = TraceBrain.load(tmp_path / "watkins.npz")
+    assert np.array_equal(loaded.table.q, brain.table.q) and loaded.table.settings == brain.table.settings
+    assert evaluate(loaded, "SittingDuck", rounds=1, seed=2).rounds == 1
