@@ -449,8 +449,8 @@ class Battle:
 
     def _start_robot(self, robot: _RobotPeer) -> None:
         status = self._status(robot)
-        self._call_controller(robot, lambda: robot.controller.start_round(self._statics(robot), robot.commands,
-                                                                          status), first_turn=True)
+        self._call_controller(robot, robot.controller.start_round, self._statics(robot), robot.commands, status,
+                              first_turn=True)
 
     # --- the turn pipeline ------------------------------------------------------------------------------------
     def _load_commands(self) -> None:
@@ -842,16 +842,17 @@ class Battle:
             status = self._status(robot, alive)
             events = robot.events
             robot.events = []
-            self._call_controller(robot, lambda r=robot, s=status, e=events: r.controller.think(s, e))
+            self._call_controller(robot, robot.controller.think, status, events)
 
-    def _call_controller(self, robot: _RobotPeer, call: Callable[[], None], first_turn: bool = False) -> None:
+    def _call_controller(self, robot: _RobotPeer, call: Callable[..., None], *args: object,
+                         first_turn: bool = False) -> None:
         """Run a robot's code with the watchdog armed; turn its faults into disabling, not crashes."""
         controller = robot.controller
         watchdog = self._watchdog
         started = _time.perf_counter()
         watchdog.started_at = started
         try:
-            call()
+            call(*args)
         except BotTimeout as exc:
             self._punish(robot, "hang", f"{robot.name} {exc}")
             return

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
-from typing import Any, ClassVar
+from typing import Any, ClassVar, NamedTuple
 
 
 class Bullet:
@@ -43,9 +43,12 @@ class Bullet:
                 f"power={self.power:.2f}, active={self.is_active})")
 
 
-@dataclass(frozen=True, slots=True)
-class RobotStatus:
-    """A robot's own state at the end of a turn (Robocode's ``RobotStatus``)."""
+class RobotStatus(NamedTuple):
+    """A robot's own state at the end of a turn (Robocode's ``RobotStatus``); immutable.
+
+    A named tuple rather than a dataclass: the engine makes one per robot per turn, and a tuple is built five
+    times faster than a frozen dataclass.
+    """
 
     energy: float
     x: float

@@ -140,6 +140,8 @@ class _EventManager:
         cls = type(robot)
         self.handlers = {name: getattr(robot, name) for name in _HANDLER_NAMES
                          if getattr(cls, name) is not getattr(Robot, name)}
+        self.wants_status = "on_status" in self.handlers
+        """StatusEvents are queued only for bots that handle them: they are dispatched at once otherwise."""
 
     def priority(self, event: Event) -> int:
         cls = type(event)
@@ -476,7 +478,8 @@ class Robot:
         self._fired_energy = 0.0
         self._fired_heat = 0.0
         manager = self._events
-        manager.queue.append(StatusEvent(time=status.time, status=status))
+        if manager.wants_status:
+            manager.queue.append(StatusEvent(time=status.time, status=status))
         manager.queue.extend(events)
         manager.process_events(status.time)
         if controller.stopping:
@@ -776,7 +779,7 @@ class AdvancedRobot(Robot):
         return self._events_of("HitByBulletEvent")
 
     def get_status_events(self) -> list[Event]:
-        """Waiting StatusEvents."""
+        """Waiting StatusEvents (only bots with an ``on_status`` handler have them queued)."""
         return self._events_of("StatusEvent")
 
     def get_data_file(self, filename: str) -> Path:
@@ -897,7 +900,8 @@ class BotController:
         assert robot is not None
         try:
             robot.__init__()
-            robot._events.queue.append(StatusEvent(time=status.time, status=status))
+            if robot._events.wants_status:
+                robot._events.queue.append(StatusEvent(time=status.time, status=status))
             robot._events.process_events(status.time)
             robot.run()
             while True:
