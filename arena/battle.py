@@ -685,7 +685,7 @@ class Battle:
             tan_heading = math.tan(heading)
             if fix_x == 0:
                 fix_x = fix_y * tan_heading
-            elif fix_y == 0:
+            elif fix_y == 0:  # noqa: SIM114 - the branches mirror Robocode's, in its order
                 fix_y = fix_x / tan_heading
             elif abs(fix_x / tan_heading) > abs(fix_y):
                 fix_y = fix_x / tan_heading
