@@ -47,9 +47,10 @@ def main() -> None:
         ("train lut", ["train", "lut", "--opponent", opponent, "--seed", seed, "--out", str(table)]),
         ("train nn (cross-validation + refinement)",
          ["train", "nn", "--from-lut", str(table), "--opponent", opponent, "--seed", seed, "--out", str(model)]),
-        ("compare (1000 greedy rounds per bot)",
-         ["compare", f"lut:{table}", f"nn:{model}", "--opponent", opponent, "--rounds", "1000", "--seed",
-          str(options.seed + 1000), "--report", str(out / "report")]),
+        ("compare (1000 greedy rounds per bot, 4 bots)",
+         ["compare", f"lut:{table}", f"nn:{model}", f"nn:{model.with_suffix('.pretrained.pt')}",
+          "--opponent", opponent, "--rounds", "1000", "--seed", str(options.seed + 1000),
+          "--report", str(out / "report")]),
     ]
     load = os.getloadavg()[0]
     totals = [_run(label, args) for label, args in phases]

@@ -199,7 +199,8 @@ def train_nn(settings: TrainSettings, table: Path, out: Path, net: NetSettings |
     """Pretrain a network on the table at ``table`` (cross-validated), then refine it online.
 
     ``refine_learning_rate`` replaces the cross-validated step size for the online phase (None keeps it);
-    ``cv_table`` gets the cross-validation rows as CSV. With ``resume`` and a model at ``out``, pretraining is
+    ``cv_table`` gets the cross-validation rows as CSV; the pretrained network is also kept at
+    :func:`pretrained_path`, to compare it with the refined one. With ``resume`` and a model at ``out``, pretraining is
     skipped and refinement continues from the model's checkpoint.
     """
     from brains.nn import QNetworkBrain
@@ -218,10 +219,16 @@ def train_nn(settings: TrainSettings, table: Path, out: Path, net: NetSettings |
         brain.training = {"pretrained_on": str(table), "lut_rounds": lut.rounds_trained}
         if cv_table is not None:
             write_cv_table(result, Path(cv_table))
+        brain.save(pretrained_path(out))
         brain.save(out)
     refined = train_online(brain, settings, out, metrics, on_round)
     assert isinstance(refined, QNetworkBrain)
     return refined, result
+
+
+def pretrained_path(out: Path) -> Path:
+    """Where :func:`train_nn` keeps the network as pretraining left it: ``model.pt`` -> ``model.pretrained.pt``."""
+    return Path(out).with_suffix(".pretrained.pt")
 
 
 def write_cv_table(result: PretrainResult, path: Path) -> None:

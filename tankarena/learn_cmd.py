@@ -123,6 +123,12 @@ def _summary(what: str, out: Path, metrics: Path, rounds: int, first: int, secon
                f"metrics {metrics}", err=True)
 
 
+def _last_seconds(metrics: Path) -> float:
+    """The ``seconds`` of a metrics file's last row: the online training time."""
+    lines = metrics.read_text().splitlines() if metrics.is_file() else []
+    return float(lines[-1].rsplit(",", 1)[1]) if len(lines) > 1 else 0.0
+
+
 @train_app.command("lut")
 def train_lut(
     opponent: Opponent = "SmoothSpinBot",
@@ -253,12 +259,15 @@ def train_nn(
     except KeyboardInterrupt:
         typer.echo(f"\ninterrupted: continue from the last checkpoint with --resume --out {out}", err=True)
         raise typer.Exit(130) from None
+    seconds = time.perf_counter() - started
+    refining = _last_seconds(metrics) if rounds > first else 0.0
     if result is not None:
+        typer.echo(f"pretraining (cross-validation and the final fit): {seconds - refining:.0f} s", err=True)
         c = result.chosen
         typer.echo(f"cross-validation: {c.hidden} hidden neurons, step size {c.learning_rate:g}, momentum "
                    f"{c.momentum:g}: training RMS {c.train_rms:.3f}, validation RMS {c.validation_rms:.3f} "
                    f"(all rows in {cv_table})", err=True)
-    _summary("model", out, metrics, rounds, first, time.perf_counter() - started)
+    _summary("model", out, metrics, rounds, first, refining)
 
 
 def compare(

@@ -30,6 +30,7 @@ def test_train_resume_pretrain_refine_and_compare(tmp_path) -> None:
     brain = QNetworkBrain.load(model)
     assert brain.rounds_trained == 3 and len(brain.pretraining["rows"]) == 2
     assert (tmp_path / "m.cv.csv").read_text().startswith("hidden,learning_rate,momentum")
+    assert QNetworkBrain.load(tmp_path / "m.pretrained.pt").rounds_trained == 0
 
     result = runner.invoke(app, ["compare", f"lut:{table}", f"nn:{model}", "--opponent", "SittingDuck",
                                  "--rounds", "3", "--seed", "2", "--report", str(report)])
