@@ -324,12 +324,16 @@ def _write_report(directory: Path, rows: list, brains: list, opponent: str, roun
     from brains.report import LearnerHistory, read_metrics, write_report
 
     histories = []
+    seen_cv: list[dict] = []
     for label, spec, brain in brains:
         if label == "untrained":
             continue
         metrics_path = brain.training.get("metrics")
         path = Path(metrics_path) if metrics_path else Path(spec.partition(":")[2]).with_suffix(".csv")
         pretraining = getattr(brain, "pretraining", {}) or {}
+        if pretraining in seen_cv:  # a pretrained and a refined network share one cross-validation
+            pretraining = {}
+        seen_cv.append(pretraining)
         histories.append(LearnerHistory(label, read_metrics(path), pretraining.get("rows", []),
                                         pretraining.get("chosen")))
     command = "tankarena " + " ".join(shlex.quote(arg) for arg in sys.argv[1:])
