@@ -8,8 +8,8 @@ obstacle lies closer than ``safety_distance`` in the direction the action would 
 situation *important*: only then does Fuzzy ART learn the scene (and grow), and ``w_ik`` is punished by ``eta``;
 the next most excited action is tried; when every action is reset the *emergency stop* turns the tank on the
 spot towards the freer side. An executed action's weight ``w_jk`` moves by ``eta * P``, ``P`` in [-1, 1] its
-profit (progress towards the goal over the step's best possible progress). Each weight vector stays in [0, 1]
-and is renormalised to unit euclidean length after every change.
+profit (how far it turned the tank towards the goal, :meth:`ReactiveNavigator.learn`). Each weight vector stays
+in [0, 1] and is renormalised to unit euclidean length after every change.
 """
 
 from __future__ import annotations
@@ -32,8 +32,10 @@ class NavigatorSettings:
     """eta in [0, 1]: the punishment of a reset and the scale of the profit's reinforcement."""
     safety_distance: float = 45.0
     """The verifier resets an action if an obstacle is closer than this (px) where it leads."""
-    verifier_cone: float = 60.0
+    verifier_cone: float = 40.0
     """Degrees of the cone, centred on the direction an action leads, that the verifier watches."""
+    lookahead: int = 10
+    """Turns ahead the verifier looks: an action leads the heading ``turn_rate * lookahead`` degrees round."""
     side_clearance: float = 30.0
     """It also resets every forward action while anything in the front half is closer than this (px): the
     tank's square box reaches 25.5 px from its centre at the corners."""
@@ -111,6 +113,8 @@ class ReactiveNavigator:
         self._signals = np.zeros(14)
         self._sector = 0
         self._turning: int | None = None
+        self._bearing = 0.0
+        self._leg = 0
 
     def start_trial(self) -> None:
         """A new trial: the rates of change start afresh."""
@@ -118,9 +122,8 @@ class ReactiveNavigator:
         self._turning = None
 
     def leads_to(self, env: GoalSeekingEnv, action: int) -> float:
-        """The direction (degrees from the heading) action ``action`` leads the tank to over one step."""
-        motion = env.settings.actions[action]
-        return motion.turn_rate * env.settings.turns_per_action
+        """The direction (degrees from the heading) action ``action`` leads the tank to in ``lookahead`` turns."""
+        return env.settings.actions[action].turn_rate * self.settings.lookahead
 
     def feasible(self, env: GoalSeekingEnv, action: int) -> bool:
         """The verifier: no obstacle closer than ``safety_distance`` in the cone the action leads into."""
@@ -136,6 +139,7 @@ class ReactiveNavigator:
     def decide(self, env: GoalSeekingEnv) -> int:
         """The action for the environment's current readings (learning from resets on the way)."""
         self._signals = self.groups.update(env.readings)
+        self._bearing, self._leg = env.goal_bearing(), env.leg
         self._sector = env.goal_sector() * self.settings.goal_sectors // env.task.goal_sectors
         category = self.art.classify(self._signals)
         excitation = self.memory.excitation(category, self._sector)
@@ -161,13 +165,18 @@ class ReactiveNavigator:
             self._turning = len(env.settings.actions) - (2 if left >= right else 1)
         return self._turning
 
-    def learn(self, env: GoalSeekingEnv, action: int, progress: float) -> None:
-        """Reinforce the executed steering action by its profit ``P = progress / best progress``."""
-        if action >= self.n_steering:
+    def learn(self, env: GoalSeekingEnv, action: int) -> None:
+        """Reinforce the executed steering action by its profit: how much it turned the tank towards the goal.
+
+        ``P = (|b| - |b'|) / t`` clipped to [-1, 1], ``b`` and ``b'`` the goal's bearing before and after, ``t``
+        the largest steering turn of a step. (Progress in distance would hardly tell the three commands apart:
+        a turn of a few degrees costs almost none.) Nothing is learned on the step a goal is reached.
+        """
+        if action >= self.n_steering or env.leg != self._leg:
             return
-        motion = env.settings.actions[action]
-        best = abs(motion.velocity) * env.settings.turns_per_action
-        profit = max(-1.0, min(1.0, progress / best)) if best > 0 else 0.0
+        turn = max(abs(m.turn_rate) for m in env.settings.actions[: self.n_steering]) * env.settings.turns_per_action
+        change = math.degrees(abs(self._bearing) - abs(env.goal_bearing()))
+        profit = max(-1.0, min(1.0, change / turn)) if turn > 0 else 0.0
         self.memory.reinforce(self._sector, action, profit)
 
 
@@ -198,10 +207,10 @@ def run_trials(env: GoalSeekingEnv, navigator: ReactiveNavigator, trials: int, s
         resets_before = navigator.resets
         while True:
             action = navigator.decide(env)
-            _, reward, terminated, truncated, info = env.step(action)
+            _, _, terminated, truncated, info = env.step(action)
             actions += 1
             if info["failure"] is None:
-                navigator.learn(env, action, reward)
+                navigator.learn(env, action)
             if terminated or truncated:
                 break
         out.append(Trial(actions, bool(info["success"]), info["failure"], navigator.art.n_categories,

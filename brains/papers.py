@@ -195,6 +195,12 @@ def _sarsa(**options: Any) -> TraceSettings:
     return TraceSettings(**values)
 
 
+def _table1_002() -> list[Condition]:
+    cave = replace(WALL_TASK, map="cave")
+    return [Condition("room", _wall(_wall_agent(_sarsa())), {"time": "7:06 (auto_lab)", "quality": "good"}),
+            Condition("cave", _wall(_wall_agent(_sarsa()), cave), {"time": "9:13", "quality": "good"})]
+
+
 def _table2_002() -> list[Condition]:
     return [Condition("320 states (default)", _wall(_wall_agent(_sarsa())), {"time": "7:06"}),
             Condition("4096 states", _wall(_wall_agent(_sarsa(), "grid4096")), {"time": "6:30"})]
@@ -381,28 +387,31 @@ def _fig3_001(experiment: Experiment, repeats: int, seed: int, progress: Callabl
                          f"{curve[trials]:.0f}% then {statistics.fmean(curve[-5:]):.0f}%; categories "
                          f"{first[-1].categories} then {second[-1].categories}")
     head = ["Route", "N0 (actions)", "Trial 2", "Trial 5", "Steady (trials 11-15)", "First after disturbance",
-            "Steady after (26-30)", "Categories before", "after", "Completed"]
+            "Steady after (26-30)", "Categories before", "after", "Stuck trials"]
     lines = [f"**{experiment.paper}: {experiment.title}**", "", "| " + " | ".join(head) + " |",
              "|" + "---|" * len(head)]
     for label, runs in curves.items():
-        mean = np.mean(runs, axis=0)
+        median = np.median(runs, axis=0)
         mine = [r for r in rows if r["route"] == label]
-        cells = [label, f"{statistics.fmean(r['actions'][0] for r in mine):.0f}", f"{mean[1]:.0f}%",
-                 f"{mean[4]:.0f}%", f"{mean[10:15].mean():.0f}%", f"{mean[15]:.0f}%", f"{mean[-5:].mean():.0f}%",
+        stuck = sum(not done for r in mine for done in r["completed"])
+        cells = [label, f"{statistics.median(r['actions'][0] for r in mine):.0f}", f"{median[1]:.0f}%",
+                 f"{median[4]:.0f}%", f"{np.median(median[10:15]):.0f}%", f"{median[15]:.0f}%",
+                 f"{np.median(median[-5:]):.0f}%",
                  f"{statistics.fmean(r['categories'][trials - 1] for r in mine):.1f}",
                  f"{statistics.fmean(r['categories'][-1] for r in mine):.1f}",
-                 f"{100 * statistics.fmean(sum(r['completed']) / len(r['completed']) for r in mine):.0f}%"]
+                 f"{stuck} of {len(mine) * (trials + after)}"]
         lines.append("| " + " | ".join(cells) + " |")
-    lines += ["", f"Means over {repeats} repeats. Experience increment: 100 (1 - N_n / N_0) %, N_n the actions of "
-              "trial n. Disturbance after trial 15: the tank drives 6 px/turn instead of 4 and turns 2 instead of "
-              "3 deg/turn. " + experiment.notes]
+    lines += ["", f"Medians over {repeats} repeats (categories: means). Experience increment: 100 (1 - N_n / N_0) %, "
+              "N_n the actions of trial n. Disturbance after trial 15: the tank drives 6 px/turn instead of 4 and "
+              "turns 2 instead of 3 deg/turn. Stuck: trials not done in 6,000 turns (oscillating in front of an "
+              "obstacle, the paper's Fig. 4). " + experiment.notes]
 
     def draw(ax: Any) -> None:
         for label, runs in curves.items():
-            ax.plot(range(1, trials + after + 1), np.mean(runs, axis=0), marker=".", label=label)
+            ax.plot(range(1, trials + after + 1), np.median(runs, axis=0), marker=".", label=label)
         ax.axvline(trials + 0.5, color="grey", linestyle=":")
         ax.set_xlabel("trial")
-        ax.set_ylabel("experience increment (% actions saved on trial 1)")
+        ax.set_ylabel("experience increment, median (%)")
         ax.legend()
 
     data = {"experiment": experiment.name, "paper": experiment.paper, "repeats": repeats, "seed": seed,
@@ -424,6 +433,8 @@ EXPERIMENTS: dict[str, Experiment] = {
         Experiment("001-fig3", "Goal seeking, Fuzzy ART + associative memory: experience over trials",
                    "001 Fig. 3", notes="Paper: after an unstable start (X) the increment settles at a steady "
                    "level (Y); again after a disturbance, with more perceptual categories.", runner=_fig3_001),
+        Experiment("002-table1", "Wall following, SARSA(lambda): the room against the irregular cave",
+                   "002 Table 1", _table1_002),
         Experiment("002-table2", "Wall following, SARSA(lambda): state space size", "002 Table 2", _table2_002),
         Experiment("002-table3", "Wall following, SARSA(lambda): action set", "002 Table 3", _table3_002),
         Experiment("002-table4", "Wall following, SARSA(lambda): reward function", "002 Table 4", _table4_002),
