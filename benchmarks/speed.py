@@ -1,13 +1,16 @@
 """Turns per second: SpinBot vs Walls, 100 rounds, in tankarena and (when installed) in the real Robocode.
 
 Both engines are timed from outside as whole commands in the same run (interpreter or JVM start included), and
-tankarena also in-process. Usage: ``python benchmarks/speed.py [--rounds 100] [--seed 1] [--repeats 2]``.
+tankarena also in-process; wall time and CPU time (Robocode runs the engine and each robot on threads of their own,
+tankarena everything on one core) are both reported.
+Usage: ``python benchmarks/speed.py [--rounds 100] [--seed 1] [--repeats 2]``.
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import resource
 import subprocess
 import sys
 import time
@@ -18,23 +21,28 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from robocode_ref import is_robocode_installed, run_battle  # noqa: E402
 
 
-def tankarena_cli(rounds: int, seed: int) -> tuple[float, int]:
-    """Wall seconds and total turns of ``tankarena battle SpinBot Walls`` as a subprocess."""
-    start = time.perf_counter()
+def _children_cpu() -> float:
+    usage = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return usage.ru_utime + usage.ru_stime
+
+
+def tankarena_cli(rounds: int, seed: int) -> tuple[float, float, int]:
+    """Wall and CPU seconds and total turns of ``tankarena battle SpinBot Walls`` as a subprocess."""
+    start, cpu = time.perf_counter(), _children_cpu()
     out = subprocess.run([sys.executable, "-m", "tankarena", "battle", "SpinBot", "Walls", "--rounds", str(rounds),
                           "--seed", str(seed), "--json"], capture_output=True, text=True, check=True).stdout
-    return time.perf_counter() - start, json.loads(out)["total_turns"]
+    return time.perf_counter() - start, _children_cpu() - cpu, json.loads(out)["total_turns"]
 
 
-def tankarena_in_process(rounds: int, seed: int) -> tuple[float, int]:
-    """Seconds and total turns of the same battle run in this process."""
+def tankarena_in_process(rounds: int, seed: int) -> tuple[float, float, int]:
+    """Wall and CPU seconds and total turns of the same battle run in this process."""
     from arena import BattleSettings
     from bots import create_battle
 
     battle = create_battle(["SpinBot", "Walls"], BattleSettings(num_rounds=rounds), seed=seed)
-    start = time.perf_counter()
+    start, cpu = time.perf_counter(), time.process_time()
     results = battle.run()
-    return time.perf_counter() - start, results.total_turns
+    return time.perf_counter() - start, time.process_time() - cpu, results.total_turns
 
 
 def main() -> None:
@@ -45,26 +53,28 @@ def main() -> None:
     args = parser.parse_args()
     rows = []
     for repeat in range(args.repeats):
-        seconds, turns = tankarena_cli(args.rounds, args.seed + repeat)
-        rows.append(("tankarena (CLI, start included)", turns, seconds))
-        seconds, turns = tankarena_in_process(args.rounds, args.seed + repeat)
-        rows.append(("tankarena (in process)", turns, seconds))
+        seconds, cpu, turns = tankarena_cli(args.rounds, args.seed + repeat)
+        rows.append(("tankarena (CLI, start included)", turns, seconds, cpu))
+        seconds, cpu, turns = tankarena_in_process(args.rounds, args.seed + repeat)
+        rows.append(("tankarena (in process)", turns, seconds, cpu))
         if is_robocode_installed():
             run = run_battle(["sample.SpinBot", "sample.Walls"], args.rounds, seed=args.seed + repeat)
-            rows.append(("Robocode 1.9.3.9 (JVM start included)", run.total_turns or 0, run.wall_seconds))
+            rows.append(("Robocode 1.9.3.9 (JVM start included)", run.total_turns or 0, run.wall_seconds,
+                         run.cpu_seconds))
     print(f"SpinBot vs Walls, {args.rounds} rounds, {args.repeats} repeats")
-    print(f"{'engine':<40}{'turns':>10}{'seconds':>10}{'turns/s':>10}")
-    for name, turns, seconds in rows:
-        print(f"{name:<40}{turns:>10}{seconds:>10.2f}{turns / seconds:>10.0f}")
+    print(f"{'engine':<40}{'turns':>9}{'wall s':>8}{'turns/s':>9}{'CPU s':>8}{'turns/CPU s':>12}")
+    for name, turns, seconds, cpu in rows:
+        print(f"{name:<40}{turns:>9}{seconds:>8.2f}{turns / seconds:>9.0f}{cpu:>8.2f}{turns / cpu:>12.0f}")
 
-    def rate(prefix: str) -> float:
-        picked = [(t, s) for n, t, s in rows if n.startswith(prefix)]
-        return sum(t for t, _ in picked) / sum(s for _, s in picked)
+    def rate(prefix: str, column: int) -> float:
+        picked = [row for row in rows if row[0].startswith(prefix)]
+        return sum(row[1] for row in picked) / sum(row[column] for row in picked)
 
     if is_robocode_installed():
-        robocode = rate("Robocode")
-        print(f"ratio tankarena CLI / Robocode: {rate('tankarena (CLI') / robocode:.2f}x; "
-              f"in process / Robocode: {rate('tankarena (in') / robocode:.2f}x")
+        for label, column in (("wall time", 2), ("CPU time", 3)):
+            robocode = rate("Robocode", column)
+            print(f"ratio by {label}: tankarena CLI / Robocode {rate('tankarena (CLI', column) / robocode:.2f}x, "
+                  f"in process / Robocode {rate('tankarena (in', column) / robocode:.2f}x")
     else:
         print("Robocode is not installed (apt-get install robocode): no ratio")
 
