@@ -343,7 +343,7 @@ class TankTaskEnv(gymnasium.Env):
 
     # --- drawing ----------------------------------------------------------------------------------------------
     def render(self) -> np.ndarray | None:
-        """The map, the tank and its laser beams as an RGB array (``render_mode="rgb_array"``)."""
+        """The map, the tank and its laser beams (at most 37 drawn) as an RGB array (``render_mode="rgb_array"``)."""
         if self.render_mode is None:
             gymnasium.logger.warn("render() was called without a render_mode; pass render_mode='rgb_array'")
             return None
@@ -356,7 +356,8 @@ class TankTaskEnv(gymnasium.Env):
             self._renderer = render.Renderer(self.map.width, self.map.height)
         snapshot = battle.snapshot()
         x, y, heading = self.position
-        beams = render.Beams(x, y, heading, tuple(self.laser.angles), tuple(self.readings))
+        every = max(1, len(self.readings) // 36)  # a fan of 181 beams is drawn as 37
+        beams = render.Beams(x, y, heading, tuple(self.laser.angles[::every]), tuple(self.readings[::every]))
         return self._renderer.draw(snapshot, beams=[beams])
 
 
