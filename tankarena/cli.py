@@ -9,7 +9,7 @@ from typing import Annotated, NoReturn
 
 import typer
 
-from tankarena import experiment_cmd, replay_cmd, tournament_cmd
+from tankarena import experiment_cmd, learn_cmd, replay_cmd, tournament_cmd
 
 app = typer.Typer(name="tankarena", help="Robocode-style tank battles and an RL arena, headless.",
                   no_args_is_help=True, add_completion=False, pretty_exceptions_enable=False)
@@ -98,6 +98,7 @@ app.command()(tournament_cmd.tournament)
 app.command()(tournament_cmd.report)
 app.command()(replay_cmd.replay)
 app.command()(experiment_cmd.experiment)
+learn_cmd.register(app)
 
 
 def main() -> None:
