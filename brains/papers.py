@@ -35,6 +35,7 @@ from brains.assoc_memory import ReactiveNavigator, navigator_actions, run_trials
 from brains.fuzzy_art import FuzzyArtSettings
 from brains.grid import STUDY_320, STUDY_4096
 from brains.robot import (
+    REWARD_WINDOW,
     Agent,
     ArtStates,
     BeamInputs,
@@ -102,6 +103,8 @@ class Experiment:
     conditions: Callable[[], list[Condition]] = list
     notes: str = ""
     x_label: str = ""
+    plot_rewards: bool = False
+    """Plot the mean reward per window of decisions against learning time (the ``002`` Fig. 8) instead."""
     success_label: str = "Greedy: 2,000 turns without failure"
     """What the greedy test after learning counts as a success (the table's column)."""
     runner: Callable[[Experiment, int, int, Callable[[str], None] | None], Report] | None = None
@@ -315,7 +318,8 @@ def run(experiment: Experiment, repeats: int, seed: int, progress: Callable[[str
     results = run_experiment(experiment, repeats, seed, progress)
     data = {"experiment": experiment.name, "paper": experiment.paper, "repeats": repeats, "seed": seed,
             "conditions": [{**r.summary(), "runs": [run.to_dict() for run in r.runs]} for r in results]}
-    return Report(table(experiment, results), data, lambda ax: _plot_times(experiment, results, ax))
+    draw = _plot_rewards if experiment.plot_rewards else _plot_times
+    return Report(table(experiment, results), data, lambda ax: draw(experiment, results, ax))
 
 
 def write_outputs(experiment: Experiment, report: Report, out: Path) -> list[Path]:
@@ -355,6 +359,20 @@ def _plot_times(experiment: Experiment, results: list[ConditionResult], ax: Any)
         ax.set_xticks(range(len(summaries)), [s["label"] for s in summaries], rotation=15, ha="right",
                       fontsize=8)
     ax.set_ylabel("learning time (simulated minutes)")
+
+
+def _plot_rewards(experiment: Experiment, results: list[ConditionResult], ax: Any) -> None:
+    """Mean reward per decision over windows of 200 decisions, averaged over the runs, per condition."""
+    for result in results:
+        windows = [run.window_rewards for run in result.runs if run.window_rewards]
+        if not windows:
+            continue
+        length = min(len(w) for w in windows)
+        ax.plot(np.arange(1, length + 1) * REWARD_WINDOW, np.mean([w[:length] for w in windows], axis=0),
+                label=result.condition.label)
+    ax.set_xlabel("decisions (until the first run learned)")
+    ax.set_ylabel(f"mean reward per decision (windows of {REWARD_WINDOW})")
+    ax.legend(fontsize=8)
 
 
 ROUTES_001 = (("A", "B", "A"), ("C", "D", "C"), ("A", "D", "A"))
@@ -439,7 +457,8 @@ EXPERIMENTS: dict[str, Experiment] = {
         Experiment("002-table3", "Wall following, SARSA(lambda): action set", "002 Table 3", _table3_002),
         Experiment("002-table4", "Wall following, SARSA(lambda): reward function", "002 Table 4", _table4_002),
         Experiment("002-fig8", "Wall following, SARSA(lambda): learning time against lambda", "002 Fig. 8",
-                   _fig8_002, "Paper: lambda 0.1 learned fastest and 0.5 slowest (average reward).", "lambda"),
+                   _fig8_002, "Paper: lambda 0.1 learned fastest and 0.5 slowest (average reward).", "lambda",
+                   plot_rewards=True),
     )
 }
 """The experiments ``tankarena experiment`` runs, by name."""

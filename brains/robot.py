@@ -147,6 +147,10 @@ class LearnedCriterion:
             raise ValueError(f"the turn budget must be positive, not {self.budget}")
 
 
+REWARD_WINDOW = 200
+"""Decisions per window of :attr:`LearningRun.window_rewards` (the ``002`` paper averages over 200 steps)."""
+
+
 @dataclass
 class LearningRun:
     """What one training run measured."""
@@ -165,12 +169,15 @@ class LearningRun:
     """Turns of each episode, in order (learning curves)."""
     outcomes: list[str]
     """How each episode ended: ``"success"``, a failure's name, ``"truncated"`` or ``"learned"``."""
+    window_rewards: list[float]
+    """Mean reward per decision over each window of :data:`REWARD_WINDOW` decisions (the ``002`` Fig. 8)."""
 
     def to_dict(self) -> dict[str, Any]:
         """JSON-able."""
         return {"learned": self.learned, "turns": self.turns, "seconds": self.seconds,
                 "decisions": self.decisions, "episodes": self.episodes, "failures": self.failures,
-                "states": self.states, "episode_turns": self.episode_turns, "outcomes": self.outcomes}
+                "states": self.states, "episode_turns": self.episode_turns, "outcomes": self.outcomes,
+                "window_rewards": self.window_rewards}
 
 
 def train(env: TankTaskEnv, agent: Agent, criterion: LearnedCriterion, seed: int) -> LearningRun:
@@ -187,6 +194,8 @@ def train(env: TankTaskEnv, agent: Agent, criterion: LearnedCriterion, seed: int
     failures: dict[str, int] = {}
     episode_turns: list[int] = []
     outcomes: list[str] = []
+    window_rewards: list[float] = []
+    window = 0.0
     start_turns = env.total_turns
     learned = False
     first = True
@@ -202,6 +211,10 @@ def train(env: TankTaskEnv, agent: Agent, criterion: LearnedCriterion, seed: int
         while True:
             _, reward, terminated, truncated, info = env.step(action)
             decisions += 1
+            window += reward
+            if decisions % REWARD_WINDOW == 0:
+                window_rewards.append(window / REWARD_WINDOW)
+                window = 0.0
             next_state = agent.observe(env)
             learner.epsilon = agent.schedule.value(decisions)
             next_action = learner.act(next_state)
@@ -223,7 +236,7 @@ def train(env: TankTaskEnv, agent: Agent, criterion: LearnedCriterion, seed: int
             learned = True
     turns = env.total_turns - start_turns
     return LearningRun(learned, turns, env.settings.seconds(turns), decisions, episodes, failures,
-                       agent.states.n_states, episode_turns, outcomes)
+                       agent.states.n_states, episode_turns, outcomes, window_rewards)
 
 
 @dataclass
