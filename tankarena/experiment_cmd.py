@@ -13,7 +13,7 @@ def experiment(
     repeats: Annotated[int, typer.Option("--repeats", "-r", help="Runs per condition (seeds S, S+1, ...).")] = 3,
     seed: Annotated[int, typer.Option("--seed", "-s", help="First seed.")] = 0,
     out: Annotated[Path | None, typer.Option(help="Directory for results.json, table.md and plot.png "
-                                                  "[default: results/experiments/NAME].", show_default=False)] = None,
+                                                  "\\[default: results/experiments/NAME].", show_default=False)] = None,
 ) -> None:
     """Run one of the robot-learning papers' experiments; print its table next to the paper's numbers."""
     from brains.papers import EXPERIMENTS, run, write_outputs
