@@ -22,11 +22,24 @@ class BotLoadError(ValueError):
     """A bot spec that names no loadable bot class; the message says what was wrong and what exists."""
 
 
+SPEC_PREFIXES: dict[str, str] = {
+    "lut": "brains.specs:load_brain_bot",
+    "nn": "brains.specs:load_brain_bot",
+}
+"""Spec prefixes served by other packages (``lut:table.npz``, ``nn:model.pt``): prefix -> ``module:function``.
+
+The loader looks the function up by name only when such a spec is given, so ``bots`` never imports the learners
+(the dependencies still point one way: arena <- bots <- brains)."""
+
+
 def load_bot_class(spec: str) -> type:
     """Load the bot class named by `spec`: a built-in name, `file.py[:Class]` or `package.module:Class`."""
     text = spec.strip()
     if not text:
         raise BotLoadError(f"empty bot spec; built-in bots: {_builtin_list()}")
+    prefix, colon, rest = text.partition(":")
+    if colon and prefix.strip().casefold() in SPEC_PREFIXES:
+        return _load_prefixed(prefix.strip().casefold(), rest, spec)
     file_part, colon, class_name = text.rpartition(":")
     if colon and file_part.endswith(".py"):
         return _load_from_file(Path(file_part), class_name.strip() or None, spec)
@@ -35,6 +48,19 @@ def load_bot_class(spec: str) -> type:
     if colon:
         return _load_from_module(file_part.strip(), class_name.strip(), spec)
     return _load_builtin(text)
+
+
+def _load_prefixed(prefix: str, rest: str, spec: str) -> type:
+    """A bot served by another package's loader function (a learned brain, for ``lut:`` and ``nn:``)."""
+    module_name, _, function_name = SPEC_PREFIXES[prefix].partition(":")
+    try:
+        loader = getattr(importlib.import_module(module_name), function_name)
+    except ImportError as exc:
+        raise BotLoadError(f"{spec!r} needs {module_name}, which cannot be imported: {exc}") from None
+    try:
+        return loader(spec)
+    except (ValueError, OSError) as exc:
+        raise BotLoadError(_one_line(f"cannot load {spec!r}: {exc}")) from None
 
 
 def _one_line(message: str) -> str:

@@ -275,3 +275,12 @@ def test_syntax_error_in_module(tmp_path: Path, monkeypatch: pytest.MonkeyPatch)
 def test_incomplete_module_spec(spec: str) -> None:
     with pytest.raises(BotLoadError):
         load_bot_class(spec)
+
+
+def test_learned_brain_specs_go_to_the_brains_loader(tmp_path) -> None:
+    with pytest.raises(BotLoadError, match="no table file"):
+        load_bot_class(f"lut:{tmp_path / 'missing.npz'}")
+    bad = tmp_path / "model.pt"
+    bad.write_bytes(b"not a model")
+    with pytest.raises(BotLoadError, match="cannot load 'nn:"):
+        load_bot_class(f"nn:{bad}")
