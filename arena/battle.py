@@ -607,8 +607,7 @@ class Battle:
         remaining = commands.body_turn_remaining
         if remaining == 0:
             return
-        rate = min(commands.max_turn_rate, rules.turn_rate(robot.velocity))
-        step = remaining if -rate < remaining < rate else (rate if remaining > 0 else -rate)
+        step = rules.turn_step(remaining, min(commands.max_turn_rate, rules.turn_rate(robot.velocity)))
         robot.heading += step
         robot.gun_heading += step
         robot.radar_heading += step
@@ -625,8 +624,7 @@ class Battle:
     def _update_gun_heading(self, robot: _RobotPeer, commands: Commands) -> None:
         remaining = commands.gun_turn_remaining
         if remaining != 0:
-            rate = rules.GUN_TURN_RATE
-            step = remaining if -rate < remaining < rate else (rate if remaining > 0 else -rate)
+            step = rules.turn_step(remaining, rules.GUN_TURN_RATE)
             robot.gun_heading += step
             robot.radar_heading += step
             if commands.adjust_radar_for_gun_turn:
@@ -637,8 +635,7 @@ class Battle:
     def _update_radar_heading(self, robot: _RobotPeer, commands: Commands) -> None:
         remaining = commands.radar_turn_remaining
         if remaining != 0:
-            rate = rules.RADAR_TURN_RATE
-            step = remaining if -rate < remaining < rate else (rate if remaining > 0 else -rate)
+            step = rules.turn_step(remaining, rules.RADAR_TURN_RATE)
             robot.radar_heading += step
             commands.radar_turn_remaining = 0.0 if step == remaining else remaining - step
         robot.radar_heading = rules.normal_absolute_angle(robot.radar_heading)

@@ -103,6 +103,13 @@ def turn_rate_degrees(velocity: Number) -> Number:
     return 10.0 - 0.75 * abs(velocity)
 
 
+def turn_step(remaining: float, rate: float) -> float:
+    """The part of a signed remaining turn done in one turn at ``rate``: all of it if it is smaller."""
+    if -rate < remaining < rate:
+        return remaining
+    return rate if remaining > 0 else -rate
+
+
 def bullet_damage(power: Number) -> Number:
     """Damage a bullet of this power does to the robot it hits: 4p, plus 2(p-1) above power 1."""
     extra = np.maximum(power - 1, 0.0) if isinstance(power, np.ndarray) else max(power - 1, 0.0)
