@@ -33,6 +33,8 @@ def battle(
     positions: Annotated[str | None, typer.Option(
         help="Fixed starts as Robocode's initialPositions: '(50,50,0),(?,?,90)'.")] = None,
     hide_enemy_names: Annotated[bool, typer.Option(help="Robots see anonymous enemy names.")] = False,
+    turn_time_limit: Annotated[float, typer.Option(
+        help="Seconds a bot may think per turn before it skips turns (0: no limit).")] = 0.1,
     results: Annotated[Path | None, typer.Option(help="Write Robocode's results file here.")] = None,
     as_json: Annotated[bool, typer.Option("--json", help="Print machine-readable results.")] = False,
     record: Annotated[Path | None, typer.Option(help="Record every turn into this file for 'tankarena replay'.",
@@ -49,7 +51,8 @@ def battle(
         fail("name at least one bot, e.g. 'tankarena battle SpinBot Walls'")
     try:
         settings = BattleSettings(width=width, height=height, num_rounds=rounds, gun_cooling_rate=gun_cooling_rate,
-                                  inactivity_time=inactivity_time, hide_enemy_names=hide_enemy_names)
+                                  inactivity_time=inactivity_time, hide_enemy_names=hide_enemy_names,
+                                  turn_time_limit=turn_time_limit or None)
         fixed = parse_positions(positions) if positions else None
         the_battle = create_battle(bots, settings, seed=seed, positions=fixed)
     except (BotLoadError, ValueError) as exc:

@@ -38,7 +38,7 @@ def tournament(
         help=f"Robots see anonymous enemy names (default: shown{_STORED})", show_default=False)] = None,
     turn_time_limit: Annotated[float | None, typer.Option(
         help=f"Seconds a bot may think per turn before it skips turns; 0: no limit, so that results do not "
-             f"depend on the machine's load (default: 0.02{_STORED})", show_default=False)] = None,
+             f"depend on the machine's load (default: 0.1{_STORED})", show_default=False)] = None,
     rounds_per_match: Annotated[int | None, typer.Option(
         help=f"Rounds per match, the unit of work and of resuming (default: 10{_STORED})",
         show_default=False)] = None,
