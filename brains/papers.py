@@ -30,10 +30,10 @@ from arena.envs.tasks import (
     WallFollowingEnv,
     paper_actions,
 )
-from arena.sensors import SonarGroups, sector_minima
+from arena.sensors import sector_minima
 from brains.assoc_memory import ReactiveNavigator, navigator_actions, run_trials
 from brains.fuzzy_art import FuzzyArtSettings
-from brains.grid import STUDY_320, STUDY_4096
+from brains.grid import STUDY_320, STUDY_4096, GridStates
 from brains.robot import (
     REWARD_WINDOW,
     Agent,
@@ -65,6 +65,10 @@ WALL_TASK = WallFollowing(max_turns=500)
 starts."""
 DOOR_CRITERION = LearnedCriterion(turns_without_failure=None, successes_in_a_row=10, budget=200_000)
 """Door traversal is learned after 10 traversals in a row from random starts."""
+
+DOOR_GRID = GridStates(tuple((0.25,) for _ in range(8)))
+"""A fixed grid for door traversal: each of the 8 inverted sector minima near (closer than 2 tank lengths) or
+far, 256 states (the ``000`` paper's SOM had 221)."""
 
 Setup = tuple[TankTaskEnv, Agent, LearnedCriterion]
 
@@ -147,7 +151,7 @@ def _door(beams: int, states: str, coding: str = "complement") -> Callable[[], S
         env = DoorTraversalEnv(DoorTraversal())
         learner = TabularLearner(len(env.settings.actions), PAPER_000)
         if states == "grid":
-            return env, Agent(WallInputs(), GridBuilder(STUDY_320), learner, EXPLORATION), DOOR_CRITERION
+            return env, Agent(SectorInputs(8), GridBuilder(DOOR_GRID), learner, EXPLORATION), DOOR_CRITERION
         art = FuzzyArtSettings(vigilance=ART_000.vigilance, choice=ART_000.choice,
                                learning_rate=ART_000.learning_rate, coding=coding)  # type: ignore[arg-type]
         perception = SectorInputs(8) if beams == 8 else BeamInputs()
@@ -375,12 +379,15 @@ def _plot_rewards(experiment: Experiment, results: list[ConditionResult], ax: An
     ax.legend(fontsize=8)
 
 
+DISTURBANCE_NOISE = 4.0
+"""The ``001`` experiment's disturbance after 15 trials: laser noise (px, standard deviation)."""
+
 ROUTES_001 = (("A", "B", "A"), ("C", "D", "C"), ("A", "D", "A"))
 """Three return trips across the ``field`` map (the paper's solid, dashed and dotted curves)."""
 
 
 def _fig3_001(experiment: Experiment, repeats: int, seed: int, progress: Callable[[str], None] | None) -> Report:
-    """Experience increment over repeated trials from scratch, then after a disturbance (faster, wider turns)."""
+    """Experience increment over repeated trials from scratch, then after a disturbance (a noisy laser)."""
     trials, after = 15, 15
     curves: dict[str, list[list[float]]] = {}
     rows = []
@@ -390,8 +397,8 @@ def _fig3_001(experiment: Experiment, repeats: int, seed: int, progress: Callabl
             env = GoalSeekingEnv(GoalSeeking(actions=navigator_actions(), route=route))
             navigator = ReactiveNavigator(env)
             first = run_trials(env, navigator, trials, seed=seed + repeat)
-            disturbed = GoalSeekingEnv(GoalSeeking(actions=navigator_actions(speed=6.0, turn=2.0), route=route))
-            navigator.groups = SonarGroups(disturbed.laser.angles, disturbed.settings.laser.max_range)
+            task = GoalSeeking(actions=navigator_actions(), route=route)
+            disturbed = GoalSeekingEnv(replace(task, laser=replace(task.laser, noise=DISTURBANCE_NOISE)))
             second = run_trials(disturbed, navigator, after, seed=seed + 1000 + repeat)
             runs = first + second
             curve = [100.0 * (1.0 - t.actions / first[0].actions) for t in runs]
@@ -420,8 +427,8 @@ def _fig3_001(experiment: Experiment, repeats: int, seed: int, progress: Callabl
                  f"{stuck} of {len(mine) * (trials + after)}"]
         lines.append("| " + " | ".join(cells) + " |")
     lines += ["", f"Medians over {repeats} repeats (categories: means). Experience increment: 100 (1 - N_n / N_0) %, "
-              "N_n the actions of trial n. Disturbance after trial 15: the tank drives 6 px/turn instead of 4 and "
-              "turns 2 instead of 3 deg/turn. Stuck: trials not done in 6,000 turns (oscillating in front of an "
+              f"N_n the actions of trial n. Disturbance after trial 15: the laser gets Gaussian noise of "
+              f"{DISTURBANCE_NOISE:g} px. Stuck: trials not done in 6,000 turns (oscillating in front of an "
               "obstacle, the paper's Fig. 4). " + experiment.notes]
 
     def draw(ax: Any) -> None:
