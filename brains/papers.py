@@ -463,7 +463,7 @@ EXPERIMENTS: dict[str, Experiment] = {
         Experiment("002-table2", "Wall following, SARSA(lambda): state space size", "002 Table 2", _table2_002),
         Experiment("002-table3", "Wall following, SARSA(lambda): action set", "002 Table 3", _table3_002),
         Experiment("002-table4", "Wall following, SARSA(lambda): reward function", "002 Table 4", _table4_002),
-        Experiment("002-fig8", "Wall following, SARSA(lambda): learning time against lambda", "002 Fig. 8",
+        Experiment("002-fig8", "Wall following, SARSA(lambda): the effect of lambda", "002 Fig. 8",
                    _fig8_002, "Paper: lambda 0.1 learned fastest and 0.5 slowest (average reward).", "lambda",
                    plot_rewards=True),
     )
