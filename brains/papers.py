@@ -173,7 +173,7 @@ def _table1() -> list[Condition]:
 
 def _fig2() -> list[Condition]:
     rows = []
-    for coding, group in (("normalised", "no CC"), ("complement", "CC")):
+    for coding, group in (("raw", "no CC"), ("complement", "CC")):
         for vigilance in (0.85, 0.875, 0.9, 0.9125, 0.925, 0.95):
             rows.append(Condition(f"rho {vigilance} {group}",
                                   _wall(_wall_agent(PAPER_000, "art", vigilance, coding)), x=vigilance,
@@ -185,11 +185,11 @@ def _table2() -> list[Condition]:
     return [
         Condition("fixed grid, 8 sectors", _door(8, "grid"), {"time": "01:36:53", "deviation": "00:57:55",
                                                               "states": "221 (SOM)"}),
-        Condition("Fuzzy ART, 8 sectors, no CC", _door(8, "art", "normalised"),
+        Condition("Fuzzy ART, 8 sectors, no CC", _door(8, "art", "raw"),
                   {"time": "NA", "deviation": "NA", "states": "63.22"}),
         Condition("Fuzzy ART, 8 sectors, CC", _door(8, "art"),
                   {"time": "01:37:12", "deviation": "01:00:55", "states": "94.87"}),
-        Condition("Fuzzy ART, 181 beams, no CC", _door(181, "art", "normalised"),
+        Condition("Fuzzy ART, 181 beams, no CC", _door(181, "art", "raw"),
                   {"time": "01:57:48", "deviation": "01:05:31", "states": "134.33"}),
         Condition("Fuzzy ART, 181 beams, CC", _door(181, "art"),
                   {"time": "00:39:56", "deviation": "00:23:20", "states": "82.87"}),
@@ -450,8 +450,9 @@ EXPERIMENTS: dict[str, Experiment] = {
                    "000 Table 1", _table1,
                    "Fixed grid: the 002 paper's 320 hand-made states (the 000 paper used a 220-neuron SOM)."),
         Experiment("000-fig2", "Wall following, Naive Q(lambda) + Fuzzy ART: learning time against vigilance",
-                   "000 Fig. 2", _fig2, "Paper: valid range about [0.900, 0.950], best about 0.9125; "
-                   "complement coding helps away from the best vigilance.", "vigilance"),
+                   "000 Fig. 2", _fig2, "No CC: the inputs as they are (raw); normalised inputs (a / |a|) lose the "
+                   "distance to the wall and never learned. Paper: valid range about [0.900, 0.950], best about "
+                   "0.9125; complement coding helps away from the best vigilance.", "vigilance"),
         Experiment("000-table2", "Door traversal, Naive Q(lambda): fixed grid against Fuzzy ART",
                    "000 Table 2", _table2, "Learned: 10 traversals in a row; the paper's fixed states are a SOM.",
                    success_label="Greedy: doors passed"),
