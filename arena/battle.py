@@ -197,6 +197,12 @@ class _BulletPeer:
 class _RobotPeer:
     """The engine's side of one robot: its physical state and its per-turn move (Robocode's ``RobotPeer``)."""
 
+    __slots__ = ("index", "name", "controller", "kind", "stats", "x", "y", "box_x", "box_y", "heading",
+                 "gun_heading", "radar_heading", "last_heading", "last_gun_heading", "last_radar_heading",
+                 "velocity", "energy", "gun_heat", "commands", "alive", "is_winner", "in_collision",
+                 "is_overdriving", "scan", "turned_radar_with_gun", "scan_arc", "energy_drained", "finished",
+                 "skipped_turns", "busy_turns", "events", "state")
+
     def __init__(self, index: int, name: str, controller: Controller, robot_count: int) -> None:
         self.index = index
         self.name = name

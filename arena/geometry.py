@@ -14,6 +14,8 @@ import pymunk
 
 from arena import rules
 
+_HALF_DIAGONAL = rules.ROBOT_HALF_SIZE * math.sqrt(2.0)
+
 TANK_CATEGORY = 0b001
 """pymunk collision category of tank boxes."""
 WALL_CATEGORY = 0b010
@@ -205,31 +207,32 @@ def sector_intersects_box(cx: float, cy: float, radius: float, start: float, swe
 
     The sector is centred on (cx, cy) with the given radius, from heading ``start`` turning by ``sweep``
     (|sweep| <= pi). The segment from the centre to the start of the arc counts too, so a radar that did not
-    move still sees what lies on its line, as in Robocode.
+    move still sees what lies on its line, as in Robocode. Cheap angular tests decide most cases; the exact
+    edge tests run only for a box near the sector's boundary.
     """
     half = rules.ROBOT_HALF_SIZE
     dx, dy = tx - cx, ty - cy
     distance = math.hypot(dx, dy)
-    if distance - half * math.sqrt(2.0) > radius:
+    if distance - _HALF_DIAGONAL > radius:
         return False
+    if abs(dx) <= half and abs(dy) <= half:
+        return True  # the box covers the centre of the sector
+    bearing = math.atan2(dx, dy)
+    if distance > _HALF_DIAGONAL:  # farther than the box's corners: it spans less than 180 degrees
+        spread = math.asin(_HALF_DIAGONAL / distance)
+        lo = (sweep if sweep < 0.0 else 0.0) - spread
+        hi = (sweep if sweep > 0.0 else 0.0) + spread
+        offset = rules.normal_relative_angle(bearing - start)
+        if not (lo <= offset <= hi or lo <= offset + 2 * math.pi <= hi or lo <= offset - 2 * math.pi <= hi):
+            return False  # the box lies wholly outside the swept angle
+    if sweep != 0.0 and distance <= radius and _angle_in_sweep(bearing, start, sweep):
+        return True  # the box's centre is inside the sector
     left, bottom, right, top = tx - half, ty - half, tx + half, ty + half
     start_x, start_y = cx + radius * math.sin(start), cy + radius * math.cos(start)
     if segment_intersects_box(cx, cy, start_x, start_y, left, bottom, right, top):
         return True
     if sweep == 0.0:
         return False
-    if distance > half * math.sqrt(2.0):
-        bearing = math.atan2(dx, dy)
-        spread = math.asin(min(1.0, half * math.sqrt(2.0) / distance))
-        lo = min(0.0, sweep) - spread
-        hi = max(0.0, sweep) + spread
-        offset = rules.normal_relative_angle(bearing - start)
-        if not (lo <= offset <= hi or lo <= offset + 2 * math.pi <= hi or lo <= offset - 2 * math.pi <= hi):
-            return False
-        if distance <= radius and _angle_in_sweep(bearing, start, sweep):
-            return True
-    else:
-        return True  # the box covers the centre of the sector
     end_x, end_y = cx + radius * math.sin(start + sweep), cy + radius * math.cos(start + sweep)
     if segment_intersects_box(cx, cy, end_x, end_y, left, bottom, right, top):
         return True
