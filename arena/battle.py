@@ -159,8 +159,8 @@ class BattleResults:
 class _BulletPeer:
     """The engine's side of one bullet."""
 
-    __slots__ = ("owner", "bullet", "x", "y", "last_x", "last_y", "heading", "power", "speed", "state",
-                 "frame", "victim", "line", "active")
+    __slots__ = ("owner", "bullet", "x", "y", "last_x", "last_y", "heading", "power", "speed", "step_x", "step_y",
+                 "state", "frame", "victim", "line", "active")
 
     def __init__(self, owner: _RobotPeer, bullet: Bullet, x: float, y: float, heading: float,
                  power: float) -> None:
@@ -171,6 +171,9 @@ class _BulletPeer:
         self.heading = heading
         self.power = power
         self.speed = rules.bullet_speed(power)
+        self.step_x = self.speed * math.sin(heading)
+        """One turn's move along x: Robocode's ``v * sin(heading)``, the same value every turn."""
+        self.step_y = self.speed * math.cos(heading)
         self.state = "fired"
         self.active = True
         """Still flying: 'fired' or 'moving'."""
@@ -503,8 +506,8 @@ class Battle:
             bullet.frame += 1
             if bullet.active:
                 bullet.last_x, bullet.last_y = bullet.x, bullet.y
-                bullet.x += bullet.speed * math.sin(bullet.heading)
-                bullet.y += bullet.speed * math.cos(bullet.heading)
+                bullet.x += bullet.step_x
+                bullet.y += bullet.step_y
                 bullet.line = (bullet.last_x, bullet.last_y, bullet.x, bullet.y)
                 if (bullet.x - radius <= 0 or bullet.y - radius <= 0 or bullet.x + radius >= width
                         or bullet.y + radius >= height):
@@ -563,9 +566,15 @@ class Battle:
             bullet.x, bullet.y = bullet.last_x, bullet.last_y
 
     def _check_bullet_hits_bullet(self, bullet: _BulletPeer) -> None:
+        ax0, ay0, ax1, ay1 = bullet.line
         for other in self._shuffled(self.bullets) if len(self.bullets) > 2 else self.bullets:
-            if (other is not bullet and other.active and other.owner is not bullet.owner
-                    and segments_intersect(*bullet.line, *other.line)):
+            if other is bullet or not other.active or other.owner is bullet.owner:
+                continue
+            bx0, by0, bx1, by1 = other.line
+            if (max(ax0, ax1) < min(bx0, bx1) or max(bx0, bx1) < min(ax0, ax1)
+                    or max(ay0, ay1) < min(by0, by1) or max(by0, by1) < min(ay0, ay1)):
+                continue  # the segments' bounding boxes are apart
+            if segments_intersect(ax0, ay0, ax1, ay1, bx0, by0, bx1, by1):
                 for b in (bullet, other):
                     b.hit("hit_bullet")
                     b.x, b.y = b.last_x, b.last_y
