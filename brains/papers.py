@@ -259,6 +259,7 @@ class ConditionResult:
         return {"label": self.condition.label, "learned": len(self.learned), "runs": len(self.runs),
                 "mean_seconds": statistics.fmean(times) if times else None,
                 "std_seconds": statistics.stdev(times) if len(times) > 1 else None,
+                "median_seconds": statistics.median(times) if times else None,
                 "mean_turns": statistics.fmean([r.turns for r in self.learned]) if times else None,
                 "mean_states": statistics.fmean([r.states for r in self.runs]),
                 "greedy_success": statistics.fmean(self.greedy_success) if self.greedy_success else None,
@@ -293,7 +294,7 @@ def run_experiment(experiment: Experiment, repeats: int, seed: int,
 def table(experiment: Experiment, results: list[ConditionResult], seconds_per_turn: float = 0.1) -> str:
     """A markdown table: our learning time (mean and deviation), learned share and states, the paper's."""
     paper_columns = list(dict.fromkeys(k for r in results for k in r.condition.paper))
-    head = ["Condition", "Learning time", "Std. deviation", "Learned", "States", experiment.success_label,
+    head = ["Condition", "Learning time", "Std. deviation", "Median", "Learned", "States", experiment.success_label,
             "without collision",
             *[f"Paper: {c}" for c in paper_columns]]
     lines = [f"**{experiment.paper}: {experiment.title}**", "", "| " + " | ".join(head) + " |",
@@ -302,9 +303,10 @@ def table(experiment: Experiment, results: list[ConditionResult], seconds_per_tu
         s = result.summary()
         mean = clock(s["mean_seconds"]) if s["mean_seconds"] is not None else "NA"
         std = clock(s["std_seconds"]) if s["std_seconds"] is not None else "NA"
+        median = clock(s["median_seconds"]) if s["median_seconds"] is not None else "NA"
         success = f"{100 * s['greedy_success']:.0f}%" if s["greedy_success"] is not None else "-"
         safe = f"{100 * s['greedy_collision_free']:.0f}%" if s["greedy_collision_free"] is not None else "-"
-        cells = [s["label"], mean, std, f"{s['learned']}/{s['runs']}", f"{s['mean_states']:.1f}", success, safe,
+        cells = [s["label"], mean, std, median, f"{s['learned']}/{s['runs']}", f"{s['mean_states']:.1f}", success, safe,
                  *[result.condition.paper.get(c, "") for c in paper_columns]]
         lines.append("| " + " | ".join(cells) + " |")
     lines.append("")
