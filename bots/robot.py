@@ -157,7 +157,8 @@ class _EventManager:
     def process_events(self, time: int) -> None:
         too_old = time - rules.MAX_EVENT_AGE  # Robocode drops events from this turn and before (EventQueue.clear)
         queue = self.queue
-        if queue and min(e.time for e in queue) <= too_old:
+        # the queue was sorted oldest first by the last call and only newer events were added since
+        if queue and queue[0].time <= too_old:
             queue[:] = [e for e in queue if e.time > too_old or e.CRITICAL]
         for condition in list(self.custom_events):
             if self.robot._test_condition(condition):
