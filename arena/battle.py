@@ -50,9 +50,6 @@ from arena.watchdog import BotTimeout, Watchdog
 InitialPosition = tuple[float | None, float | None, float | None]
 """A robot's fixed start: x, y and heading in degrees; ``None`` for a random value (Robocode's ``?``)."""
 
-EXPLOSION_FRAMES = 17
-"""Turns a bullet stays in its hit state (for drawing) before it is removed."""
-
 _HALF = rules.ROBOT_HALF_SIZE
 _TWO_PI = 2 * math.pi
 _HALF_PI = math.pi / 2
@@ -522,7 +519,7 @@ class Battle:
             if bullet.active:
                 if bullet.state == "fired" and bullet.frame > 0:
                     bullet.state = "moving"
-            elif bullet.frame >= EXPLOSION_FRAMES:
+            elif bullet.frame >= rules.BULLET_EXPLOSION_TURNS:
                 bullet.state = "inactive"
             bullet.sync()
         self.bullets = [b for b in self.bullets if b.state != "inactive"]

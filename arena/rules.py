@@ -55,6 +55,8 @@ INITIAL_GUN_HEAT = 3.0
 """Gun heat at the start of every round."""
 DEFAULT_GUN_COOLING_RATE = 0.1
 """Gun heat lost per turn unless the battle says otherwise."""
+BULLET_EXPLOSION_TURNS = 17
+"""Turns a bullet stays at its hit point (an explosion, for drawing) before it is removed."""
 
 # --- energy and collisions --------------------------------------------------------------------------------------
 START_ENERGY = 100.0
