@@ -107,6 +107,8 @@ def turn_rate_degrees(velocity: Number) -> Number:
 
 def turn_step(remaining: float, rate: float) -> float:
     """The part of a signed remaining turn done in one turn at ``rate``: all of it if it is smaller."""
+    if isinstance(remaining, np.ndarray) or isinstance(rate, np.ndarray):
+        return np.where(np.abs(remaining) < rate, remaining, np.copysign(rate, remaining))
     if -rate < remaining < rate:
         return remaining
     return rate if remaining > 0 else -rate
@@ -146,9 +148,15 @@ def clamp_bullet_power(power: Number, energy: Number) -> Number:
 
 def max_velocity_for_distance(distance: float) -> float:
     """Largest speed from which a robot can still stop exactly on ``distance`` braking at 2 px/turn."""
-    decel_time = max(1.0, math.ceil((math.sqrt((4 * 2 / DECELERATION) * distance + 1) - 1) / 2))
-    if decel_time == math.inf:
+    if isinstance(distance, np.ndarray):
+        with np.errstate(invalid="ignore"):
+            decel_time = np.maximum(1.0, np.ceil((np.sqrt((4 * 2 / DECELERATION) * distance + 1) - 1) / 2))
+            decel_dist = (decel_time / 2.0) * (decel_time - 1) * DECELERATION
+            speed = ((decel_time - 1) * DECELERATION) + ((distance - decel_dist) / decel_time)
+        return np.where(np.isinf(decel_time), MAX_VELOCITY, speed)
+    if distance == math.inf:
         return MAX_VELOCITY
+    decel_time = max(1.0, math.ceil((math.sqrt((4 * 2 / DECELERATION) * distance + 1) - 1) / 2))
     decel_dist = (decel_time / 2.0) * (decel_time - 1) * DECELERATION
     return ((decel_time - 1) * DECELERATION) + ((distance - decel_dist) / decel_time)
 
@@ -157,11 +165,15 @@ def _max_decel(speed: float) -> float:
     """Speed change available in one turn to a robot moving against its goal (brake at 2, then speed up at 1)."""
     decel_time = speed / DECELERATION
     accel_time = 1 - decel_time
+    if isinstance(speed, np.ndarray):
+        return np.minimum(1.0, decel_time) * DECELERATION + np.maximum(0.0, accel_time) * ACCELERATION
     return min(1.0, decel_time) * DECELERATION + max(0.0, accel_time) * ACCELERATION
 
 
 def new_velocity(velocity: float, distance: float, max_velocity: float = MAX_VELOCITY) -> float:
     """Velocity after one turn of driving toward a signed remaining distance (Robocode 1.9 movement rules)."""
+    if any(isinstance(value, np.ndarray) for value in (velocity, distance, max_velocity)):
+        return _new_velocity_array(velocity, distance, max_velocity)
     if distance < 0:
         return -new_velocity(-velocity, -distance, max_velocity)
     # max_velocity_for_distance(d) >= 8 from d = 20 on, and the cap is at most 8
@@ -171,8 +183,26 @@ def new_velocity(velocity: float, distance: float, max_velocity: float = MAX_VEL
     return max(velocity - ACCELERATION, min(goal, velocity + _max_decel(-velocity)))
 
 
+def _new_velocity_array(velocity: Number, distance: Number, max_velocity: Number) -> np.ndarray:
+    """:func:`new_velocity` element by element on numpy arrays (the same operations)."""
+    v, d, cap = np.broadcast_arrays(*(np.asarray(x, dtype=np.float64) for x in (velocity, distance, max_velocity)))
+    sign = np.where(d < 0, -1.0, 1.0)
+    v, d = v * sign, d * sign
+    goal = np.where(d >= 20.0, cap, np.minimum(max_velocity_for_distance(np.where(d >= 20.0, 0.0, d)), cap))
+    forward = np.maximum(v - DECELERATION, np.minimum(goal, v + ACCELERATION))
+    backward = np.maximum(v - ACCELERATION, np.minimum(goal, v + _max_decel(-v)))
+    return sign * np.where(v >= 0, forward, backward)
+
+
 def stopping_distance(velocity: float) -> float:
     """Distance covered while braking to a stop from this speed: 8 -> 12 px."""
+    if isinstance(velocity, np.ndarray):
+        speed = np.abs(velocity.astype(np.float64))
+        covered = np.zeros_like(speed)
+        while np.any(speed > 0):
+            speed = np.where(speed > DECELERATION, speed - DECELERATION, 0.0)
+            covered += speed
+        return covered
     distance = 0.0
     speed = abs(velocity)
     while speed > 0:
@@ -228,6 +258,12 @@ def normal_relative_angle_degrees(angle: Number) -> Number:
 def normal_near_absolute_angle(angle: float) -> float:
     """Angle normalised to [0, 2pi) and snapped to 0, pi/2, pi or 3pi/2 when within 1e-5 of one of them."""
     angle = normal_absolute_angle(angle)
+    if isinstance(angle, np.ndarray):
+        snapped = angle.copy()
+        for target, value in ((0.0, 0.0), (math.pi / 2, math.pi / 2), (math.pi, math.pi),
+                              (3 * math.pi / 2, 3 * math.pi / 2), (2 * math.pi, 0.0)):
+            snapped = np.where(np.abs(angle - target) < NEAR_DELTA, value, snapped)
+        return snapped
     if is_near(angle, 0.0):
         return 0.0
     for target in (math.pi / 2, math.pi, 3 * math.pi / 2, 2 * math.pi):

@@ -103,3 +103,27 @@ def test_scoring_constants():
     assert rules.last_survivor_bonus(5) == 40
     assert rules.bullet_kill_bonus(540.0) == pytest.approx(108.0)
     assert rules.ram_kill_bonus(10.0) == pytest.approx(3.0)
+
+
+def test_every_formula_gives_the_same_numbers_on_arrays_as_on_floats():
+    rng = np.random.default_rng(5)
+    velocity = np.concatenate([rng.uniform(-8, 8, 200), rng.integers(-8, 9, 200).astype(float)])
+    distance = np.concatenate([rng.uniform(-150, 150, 380), [math.inf, -math.inf, 0.0, 20.0, -20.0] * 4])
+    cap = rng.choice([8.0, 5.0, 2.5], 400)
+    angles = np.concatenate([rng.uniform(-10, 10, 396), [1e-7, math.pi / 2 - 1e-6, -1e-9, 2 * math.pi - 1e-8]])
+    checks = {
+        "new_velocity": (rules.new_velocity, (velocity, distance, cap)),
+        "stopping_distance": (rules.stopping_distance, (velocity,)),
+        "max_velocity_for_distance": (rules.max_velocity_for_distance, (np.abs(distance),)),
+        "turn_step": (rules.turn_step, (distance / 100, np.full(400, rules.MAX_TURN_RATE))),
+        "turn_rate": (rules.turn_rate, (velocity,)),
+        "normal_near_absolute_angle": (rules.normal_near_absolute_angle, (angles,)),
+        "normal_relative_angle": (rules.normal_relative_angle, (angles,)),
+        "normal_absolute_angle_degrees": (rules.normal_absolute_angle_degrees, (angles * 100,)),
+        "bullet_damage": (rules.bullet_damage, (np.abs(velocity) / 2.7,)),
+        "wall_hit_damage": (rules.wall_hit_damage, (velocity,)),
+    }
+    for name, (formula, arrays) in checks.items():
+        on_arrays = formula(*arrays)
+        on_floats = [formula(*(float(a[i]) for a in arrays)) for i in range(len(arrays[0]))]
+        np.testing.assert_array_equal(on_arrays, on_floats, err_msg=name)
