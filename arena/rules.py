@@ -172,7 +172,7 @@ def _max_decel(speed: float) -> float:
 
 def new_velocity(velocity: float, distance: float, max_velocity: float = MAX_VELOCITY) -> float:
     """Velocity after one turn of driving toward a signed remaining distance (Robocode 1.9 movement rules)."""
-    if any(isinstance(value, np.ndarray) for value in (velocity, distance, max_velocity)):
+    if isinstance(velocity, np.ndarray) or isinstance(distance, np.ndarray) or isinstance(max_velocity, np.ndarray):
         return _new_velocity_array(velocity, distance, max_velocity)
     if distance < 0:
         return -new_velocity(-velocity, -distance, max_velocity)
