@@ -80,6 +80,9 @@ class BattleSettings:
     """Seconds of bot code in one turn after which the bot is stopped and disabled."""
     max_turns_per_round: int | None = None
     """A safety cap on a round's length; Robocode has none (the inactivity rule ends every round)."""
+    victory_lap_turns: int = rules.TURNS_AFTER_ROUND_END
+    """Turns a round goes on after its end condition is met (Robocode: 150); 0 ends it at once, which saves
+    training runs most of the time they would spend after a decided round."""
 
     def __post_init__(self) -> None:
         for side, value in (("width", self.width), ("height", self.height)):
@@ -92,6 +95,9 @@ class BattleSettings:
             raise ValueError(f"the gun cooling rate must be a positive number, not {self.gun_cooling_rate}")
         if self.inactivity_time < 0:
             raise ValueError(f"the inactivity time cannot be negative, not {self.inactivity_time}")
+        if not 0 <= self.victory_lap_turns <= rules.TURNS_AFTER_ROUND_END:
+            raise ValueError(f"the victory lap must be 0 to {rules.TURNS_AFTER_ROUND_END} turns, "
+                             f"not {self.victory_lap_turns}")
         if self.turn_time_limit is not None and not self.turn_time_limit > 0:
             raise ValueError(f"the turn time limit must be positive, not {self.turn_time_limit}")
 
@@ -332,7 +338,7 @@ class Battle:
             self._shutdown_turn()
         self.inactive_turn_count += 1
         cap = self.settings.max_turns_per_round
-        if self.end_timer > rules.TURNS_AFTER_ROUND_END or (cap is not None and self.time >= cap):
+        if self.end_timer > self.settings.victory_lap_turns or (cap is not None and self.time >= cap):
             self.round_over = True
         if self.round_over:
             self._finish_round()

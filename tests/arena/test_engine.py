@@ -7,7 +7,7 @@ import time
 
 import pytest
 
-from arena import Battle, BattleSettings
+from arena import Battle, BattleSettings, rules
 from arena.scoring import RobotStatistics, placement, rank_results
 from bots import AdvancedRobot, BotController, Robot, create_battle
 from tests.arena.helpers import Duck, RobotDuck, run_turns
@@ -274,3 +274,14 @@ def test_obstacles_stop_robots_bullets_and_radar():
     assert driver.energy < 100  # ... and the driver, an AdvancedRobot, took damage from the obstacle
     assert all(b.x >= 420 - 1e-6 for s in snaps for b in s.bullets)  # no bullet got past the obstacle
     assert snaps[-1].obstacles == (tuple(wall),)
+
+
+def test_the_victory_lap_can_be_skipped_for_training():
+    full = create_battle([FireAlways, Duck], BattleSettings(num_rounds=1), seed=2,
+                         positions=[(100, 300, 90), (250, 300, 0)]).run()
+    short = create_battle([FireAlways, Duck], BattleSettings(num_rounds=1, victory_lap_turns=0), seed=2,
+                          positions=[(100, 300, 90), (250, 300, 0)]).run()
+    assert full.rounds[0].turns == short.rounds[0].turns + rules.TURNS_AFTER_ROUND_END
+    assert full.robots == short.robots  # the same scores and placings
+    with pytest.raises(ValueError, match="victory lap"):
+        BattleSettings(victory_lap_turns=200)
