@@ -123,6 +123,10 @@ def _load_from_file(path: Path, class_name: str | None, spec: str) -> type:
     module = importlib.util.module_from_spec(module_spec)
     _ensure_file_package()
     sys.modules[module_name] = module
+    folder = str(resolved.parent)
+    added = folder not in sys.path
+    if added:
+        sys.path.insert(0, folder)  # so a bot can import the modules that sit next to it, as on Robocode's path
     try:
         module_spec.loader.exec_module(module)
     except SyntaxError as e:
@@ -131,6 +135,9 @@ def _load_from_file(path: Path, class_name: str | None, spec: str) -> type:
     except Exception as e:
         del sys.modules[module_name]
         raise BotLoadError(_one_line(f"error while loading {str(path)!r}: {type(e).__name__}: {e}")) from e
+    finally:
+        if added:
+            sys.path.remove(folder)
     return _pick_class(module, class_name, repr(str(path)))
 
 

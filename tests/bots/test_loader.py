@@ -284,3 +284,12 @@ def test_learned_brain_specs_go_to_the_brains_loader(tmp_path) -> None:
     bad.write_bytes(b"not a model")
     with pytest.raises(BotLoadError, match="cannot load 'nn:"):
         load_bot_class(f"nn:{bad}")
+
+
+def test_a_bot_file_can_import_its_neighbours(tmp_path) -> None:
+    (tmp_path / "aiming_helpers_xyz.py").write_text("POWER = 2.5\n")
+    (tmp_path / "helped_bot.py").write_text(
+        "from aiming_helpers_xyz import POWER\nfrom bots import Robot\n\n\nclass Helped(Robot):\n    power = POWER\n")
+    cls = load_bot_class(f"{tmp_path / 'helped_bot.py'}:Helped")
+    assert cls.power == 2.5
+    assert str(tmp_path) not in sys.path
