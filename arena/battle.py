@@ -485,7 +485,7 @@ class Battle:
     def _fire(self, robot: _RobotPeer, power: float, assist_angle: float | None, bullet: object) -> None:
         if robot.gun_heat > 0 or robot.energy == 0:
             return
-        power = min(robot.energy, min(max(power, rules.MIN_BULLET_POWER), rules.MAX_BULLET_POWER))
+        power = rules.clamp_bullet_power(power, robot.energy)
         self._update_energy(robot, -power)
         robot.gun_heat += rules.gun_heat(power)
         if assist_angle is not None and robot.turned_radar_with_gun and robot.kind is RobotKind.ROBOT:
@@ -686,16 +686,17 @@ class Battle:
         x, y, heading = robot.x, robot.y, robot.heading
         if _HALF <= x <= width - _HALF and _HALF <= y <= height - _HALF:
             return
-        fix_x = fix_y = angle = 0.0
+        fix_x = fix_y = 0.0
+        wall = ""
         if x > width - _HALF:
-            fix_x, angle = width - _HALF - x, _HALF_PI - heading
+            fix_x, wall = width - _HALF - x, "east"
         if x < _HALF:
-            fix_x, angle = _HALF - x, 3 * _HALF_PI - heading
+            fix_x, wall = _HALF - x, "west"
         if y > height - _HALF:
-            fix_y, angle = height - _HALF - y, -heading
+            fix_y, wall = height - _HALF - y, "north"
         if y < _HALF:
-            fix_y, angle = _HALF - y, math.pi - heading
-        self._add_event(robot, HitWallEvent(time=self.time, bearing_radians=rules.normal_relative_angle(angle)))
+            fix_y, wall = _HALF - y, "south"
+        self._add_event(robot, HitWallEvent(time=self.time, bearing_radians=rules.wall_bearing(heading, wall)))
         if math.fmod(heading, _HALF_PI) != 0:
             tan_heading = math.tan(heading)
             if fix_x == 0:

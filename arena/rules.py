@@ -143,7 +143,9 @@ def wall_hit_damage(velocity: Number) -> Number:
 
 def clamp_bullet_power(power: Number, energy: Number) -> Number:
     """Power actually fired: the request clamped to [0.1, 3], then to the robot's energy."""
-    return np.minimum(energy, np.clip(power, MIN_BULLET_POWER, MAX_BULLET_POWER))
+    if isinstance(power, np.ndarray) or isinstance(energy, np.ndarray):
+        return np.minimum(energy, np.clip(power, MIN_BULLET_POWER, MAX_BULLET_POWER))
+    return min(energy, min(max(power, MIN_BULLET_POWER), MAX_BULLET_POWER))
 
 
 def max_velocity_for_distance(distance: float) -> float:

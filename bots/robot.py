@@ -519,7 +519,7 @@ class Robot:
             return None
         if self.get_gun_heat() > 0 or self.get_energy() == 0:
             return None
-        power = min(self.get_energy(), min(max(power, rules.MIN_BULLET_POWER), rules.MAX_BULLET_POWER))
+        power = rules.clamp_bullet_power(power, self.get_energy())
         status = self._status
         event = self._events.top_event
         commands = self._commands
