@@ -865,8 +865,7 @@ class Battle:
         """Run a robot's code with the watchdog armed; turn its faults into disabling, not crashes."""
         controller = robot.controller
         watchdog = self._watchdog
-        started = _time.perf_counter()
-        watchdog.started_at = started
+        started = watchdog.start()
         try:
             call(*args)
         except BotTimeout as exc:
@@ -875,7 +874,7 @@ class Battle:
         except Exception:
             controller.failure = traceback.format_exc()
         finally:
-            watchdog.started_at = None
+            watchdog.stop()
         elapsed = _time.perf_counter() - started
         if controller.failure is not None:
             self._disable(robot, controller.failure)
@@ -912,13 +911,13 @@ class Battle:
         robot.finished = True
         events = robot.events
         robot.events = []
-        self._watchdog.started_at = _time.perf_counter()
+        self._watchdog.start()
         try:
             robot.controller.round_over(events)
         except BaseException:  # noqa: BLE001 - a bot's last words must not end the battle
             robot.controller.failure = traceback.format_exc()
         finally:
-            self._watchdog.started_at = None
+            self._watchdog.stop()
         if robot.controller.failure is not None:
             self.faults.append(BotFault(self.round_num, self.time, robot.name, "exception",
                                         robot.controller.failure))

@@ -47,9 +47,10 @@ class Watchdog:
             signal.signal(signal.SIGALRM, self._previous)  # type: ignore[arg-type]
             self._active = False
 
-    def start(self) -> None:
-        """A bot starts running its turn."""
+    def start(self) -> float:
+        """A bot starts running its turn; returns the start time (``time.perf_counter``)."""
         self.started_at = time.perf_counter()
+        return self.started_at
 
     def stop(self) -> None:
         """The bot has handed back control."""
