@@ -154,6 +154,13 @@ class _EventManager:
         distance = event.distance if isinstance(event, ScannedRobotEvent) else 0.0
         return (event.time, -self.priority(event), distance)
 
+    def new_turn(self, status: RobotStatus, events: Sequence[Event] = ()) -> None:
+        """Queue a turn's status and events, then dispatch them (what every ``execute()`` ends with)."""
+        if self.wants_status:
+            self.queue.append(StatusEvent(time=status.time, status=status))
+        self.queue.extend(events)
+        self.process_events(status.time)
+
     def process_events(self, time: int) -> None:
         too_old = time - rules.MAX_EVENT_AGE  # Robocode drops events from this turn and before (EventQueue.clear)
         queue = self.queue
@@ -478,11 +485,7 @@ class Robot:
         self._status = status
         self._fired_energy = 0.0
         self._fired_heat = 0.0
-        manager = self._events
-        if manager.wants_status:
-            manager.queue.append(StatusEvent(time=status.time, status=status))
-        manager.queue.extend(events)
-        manager.process_events(status.time)
+        self._events.new_turn(status, events)
         if controller.stopping:
             raise _RobotStopped
 
@@ -901,9 +904,7 @@ class BotController:
         assert robot is not None
         try:
             robot.__init__()
-            if robot._events.wants_status:
-                robot._events.queue.append(StatusEvent(time=status.time, status=status))
-            robot._events.process_events(status.time)
+            robot._events.new_turn(status)
             robot.run()
             while True:
                 robot.execute_turn()
