@@ -105,7 +105,7 @@ def turn_rate_degrees(velocity: Number) -> Number:
     return 10.0 - 0.75 * abs(velocity)
 
 
-def turn_step(remaining: float, rate: float) -> float:
+def turn_step(remaining: Number, rate: Number) -> Number:
     """The part of a signed remaining turn done in one turn at ``rate``: all of it if it is smaller."""
     if isinstance(remaining, np.ndarray) or isinstance(rate, np.ndarray):
         return np.where(np.abs(remaining) < rate, remaining, np.copysign(rate, remaining))
@@ -148,7 +148,7 @@ def clamp_bullet_power(power: Number, energy: Number) -> Number:
     return min(energy, min(max(power, MIN_BULLET_POWER), MAX_BULLET_POWER))
 
 
-def max_velocity_for_distance(distance: float) -> float:
+def max_velocity_for_distance(distance: Number) -> Number:
     """Largest speed from which a robot can still stop exactly on ``distance`` braking at 2 px/turn."""
     if isinstance(distance, np.ndarray):
         with np.errstate(invalid="ignore"):
@@ -163,7 +163,7 @@ def max_velocity_for_distance(distance: float) -> float:
     return ((decel_time - 1) * DECELERATION) + ((distance - decel_dist) / decel_time)
 
 
-def _max_decel(speed: float) -> float:
+def _max_decel(speed: Number) -> Number:
     """Speed change available in one turn to a robot moving against its goal (brake at 2, then speed up at 1)."""
     decel_time = speed / DECELERATION
     accel_time = 1 - decel_time
@@ -172,7 +172,7 @@ def _max_decel(speed: float) -> float:
     return min(1.0, decel_time) * DECELERATION + max(0.0, accel_time) * ACCELERATION
 
 
-def new_velocity(velocity: float, distance: float, max_velocity: float = MAX_VELOCITY) -> float:
+def new_velocity(velocity: Number, distance: Number, max_velocity: Number = MAX_VELOCITY) -> Number:
     """Velocity after one turn of driving toward a signed remaining distance (Robocode 1.9 movement rules)."""
     if isinstance(velocity, np.ndarray) or isinstance(distance, np.ndarray) or isinstance(max_velocity, np.ndarray):
         return _new_velocity_array(velocity, distance, max_velocity)
@@ -196,7 +196,7 @@ def _new_velocity_array(velocity: Number, distance: Number, max_velocity: Number
     return sign * np.where(v >= 0, forward, backward)
 
 
-def stopping_distance(velocity: float) -> float:
+def stopping_distance(velocity: Number) -> Number:
     """Distance covered while braking to a stop from this speed: 8 -> 12 px."""
     if isinstance(velocity, np.ndarray):
         speed = np.abs(velocity.astype(np.float64))
@@ -257,7 +257,7 @@ def normal_relative_angle_degrees(angle: Number) -> Number:
     return angle if angle >= -180.0 else angle + 360.0
 
 
-def normal_near_absolute_angle(angle: float) -> float:
+def normal_near_absolute_angle(angle: Number) -> Number:
     """Angle normalised to [0, 2pi) and snapped to 0, pi/2, pi or 3pi/2 when within 1e-5 of one of them."""
     angle = normal_absolute_angle(angle)
     if isinstance(angle, np.ndarray):

@@ -4,6 +4,10 @@ Write a bot by subclassing :class:`Robot` (blocking calls), :class:`AdvancedRobo
 :class:`RateControlRobot`; see ``docs/bot-api.md``.
 """
 
+from arena import _compiled
+
+_compiled.use_fresh_sources(["bots.robot"])
+
 from bots import colors
 from bots.battle import create_battle, make_controllers, parse_positions
 from bots.robot import (

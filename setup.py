@@ -1,0 +1,92 @@
+"""Optional compiled speed-ups: the turn pipeline's modules built with Cython.
+
+Everything else about the package is in pyproject.toml. The modules listed in ``COMPILED`` are plain Python; when
+Cython and a C compiler are available, they are also compiled to extension modules that Python imports in place
+of the sources (about 2x the turns per second). When they are not, or when ``TANKARENA_PURE_PYTHON=1`` is set at
+build time, the package installs as pure Python and works the same, only slower.
+
+At import, ``arena._compiled`` checks each compiled module against the source it was built from and falls back to
+the source when they differ, so an edited ``.py`` in an editable install is never shadowed by a stale build.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import os
+import sys
+from pathlib import Path
+
+from setuptools import setup
+from setuptools.command.build_ext import build_ext
+
+HERE = Path(__file__).resolve().parent
+# The turn pipeline: engine, geometry, rules, the bot API. Order does not matter.
+COMPILED = [
+    "arena/rules.py",
+    "arena/geometry.py",
+    "arena/controller.py",
+    "arena/scoring.py",
+    "arena/battle.py",
+    "bots/robot.py",
+]
+MANIFEST = HERE / "arena" / "_build_manifest.json"
+
+
+def _source_digest(path: Path) -> str:
+    return hashlib.sha256(path.read_bytes()).hexdigest()
+
+
+class OptionalBuildExt(build_ext):
+    """build_ext that warns and installs pure Python when compiling fails, and records what it compiled."""
+
+    def finalize_options(self) -> None:
+        super().finalize_options()
+        if self.parallel is None:
+            self.parallel = os.cpu_count() or 1  # the C files are large: compile them side by side
+
+    def run(self) -> None:
+        try:
+            super().run()
+        except Exception as exc:  # no compiler, no headers: the pure-Python package still works
+            _warn(f"compiling the speed-ups failed ({exc}); installing pure Python")
+            return
+
+    def build_extension(self, ext) -> None:
+        try:
+            super().build_extension(ext)
+        except Exception as exc:
+            _warn(f"compiling {ext.name} failed ({exc}); it stays pure Python")
+
+
+def _warn(message: str) -> None:
+    print(f"tankarena: {message}", file=sys.stderr)
+
+
+def _write_manifest() -> None:
+    import json
+
+    digests = {path[:-3].replace("/", "."): _source_digest(HERE / path) for path in COMPILED}
+    MANIFEST.write_text(json.dumps(digests, indent=1, sort_keys=True) + "\n")
+
+
+def _extensions() -> list:
+    if os.environ.get("TANKARENA_PURE_PYTHON", "") not in ("", "0"):
+        _warn("TANKARENA_PURE_PYTHON is set; installing pure Python")
+        return []
+    try:
+        from Cython.Build import cythonize
+    except ImportError:
+        _warn("Cython is not available; installing pure Python")
+        return []
+    extensions = cythonize(
+        COMPILED,
+        build_dir="build/cython",
+        nthreads=os.cpu_count() or 1,
+        quiet=True,
+        compiler_directives={"language_level": 3, "binding": True, "embedsignature": True},
+    )
+    _write_manifest()  # before build_py copies the package, so that wheels carry it
+    return extensions
+
+
+setup(ext_modules=_extensions(), cmdclass={"build_ext": OptionalBuildExt})

@@ -1,0 +1,57 @@
+"""The optional compiled build (setup.py, arena/_compiled.py): same battles as the sources, never stale."""
+
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from arena._compiled import compiled_modules
+
+ROOT = Path(__file__).resolve().parents[2]
+COMPILED = compiled_modules()
+needs_build = pytest.mark.skipif(not COMPILED, reason="pure-Python install: setup.py compiled nothing")
+
+# a battle's results and a digest of every robot's state on every turn, printed as JSON
+_BATTLE = """
+import hashlib, json, arena._compiled as c
+from arena import BattleSettings
+from bots import create_battle
+battle = create_battle(["SpinBot", "Walls", "Crazy", "RamFire"], BattleSettings(num_rounds=3), seed=11)
+digest = hashlib.sha256()
+battle.add_observer(lambda snap: digest.update(repr([(r.x, r.y, r.energy, r.heading, r.gun_heat)
+                                                      for r in snap.robots]).encode()))
+results = battle.run()
+print(json.dumps({"compiled": c.compiled_modules(), "results": results.to_dict(), "turns": digest.hexdigest()}))
+"""
+
+
+def _run(code: str, **env: str) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=ROOT,
+                          env={**os.environ, **env}, timeout=120)
+
+
+@needs_build
+def test_the_compiled_engine_plays_the_same_battle_as_the_sources_turn_for_turn():
+    compiled = json.loads(_run(_BATTLE, TANKARENA_PURE_PYTHON="0").stdout)
+    source = json.loads(_run(_BATTLE, TANKARENA_PURE_PYTHON="1").stdout)
+    assert "arena.battle" in compiled["compiled"] and "bots.robot" in compiled["compiled"]
+    assert source["compiled"] == []
+    assert compiled["turns"] == source["turns"]
+    assert compiled["results"] == source["results"]
+
+
+@needs_build
+def test_a_compiled_module_whose_source_changed_is_not_used(tmp_path):
+    manifest = json.loads((ROOT / "arena" / "_build_manifest.json").read_text())
+    manifest["arena.battle"] = "0" * 64  # what the manifest would say had battle.py been edited since the build
+    (tmp_path / "manifest.json").write_text(json.dumps(manifest))
+    run = _run("import arena, bots, arena._compiled as c; print(c.compiled_modules())",
+               TANKARENA_BUILD_MANIFEST=str(tmp_path / "manifest.json"), TANKARENA_PURE_PYTHON="0")
+    assert run.returncode == 0, run.stderr
+    assert "arena.battle" not in run.stdout and "bots.robot" in run.stdout
+    assert "arena.battle: the compiled module is older than battle.py" in run.stderr
