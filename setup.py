@@ -11,7 +11,7 @@ the source when they differ, so an edited ``.py`` in an editable install is neve
 
 from __future__ import annotations
 
-import hashlib
+import importlib.util
 import os
 import sys
 from pathlib import Path
@@ -33,7 +33,11 @@ MANIFEST = HERE / "arena" / "_build_manifest.json"
 
 
 def _source_digest(path: Path) -> str:
-    return hashlib.sha256(path.read_bytes()).hexdigest()
+    """The digest arena/_compiled.py checks at import (loaded by path: the package's imports are not installed yet)."""
+    spec = importlib.util.spec_from_file_location("_tankarena_compiled", HERE / "arena" / "_compiled.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module._source_digest(path)
 
 
 class OptionalBuildExt(build_ext):

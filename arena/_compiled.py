@@ -34,6 +34,14 @@ def _is_extension(spec: importlib.machinery.ModuleSpec | None) -> bool:
     return spec is not None and isinstance(spec.loader, importlib.machinery.ExtensionFileLoader)
 
 
+def _source_digest(path: Path) -> str:
+    """SHA-256 of a module's source and its ``.pxd`` if any, as setup.py records it."""
+    digest = hashlib.sha256(path.read_bytes())
+    if path.with_suffix(".pxd").is_file():
+        digest.update(path.with_suffix(".pxd").read_bytes())
+    return digest.hexdigest()
+
+
 def use_fresh_sources(names: list[str]) -> None:
     """Import each module compiled if its build matches its source, from the source otherwise."""
     manifest: dict[str, str] | None = None
@@ -50,7 +58,7 @@ def use_fresh_sources(names: list[str]) -> None:
         if not _FORCE_PURE:
             if manifest is None:
                 manifest = _manifest()
-            if manifest.get(name) == hashlib.sha256(source.read_bytes()).hexdigest():
+            if manifest.get(name) == _source_digest(source):
                 continue
             warnings.warn(f"{name}: the compiled module is older than {source.name}; running the source instead "
                           f"(rebuild with `pip install -e .` to get the compiled speed back)", stacklevel=2)
