@@ -82,13 +82,17 @@ def _extensions() -> list:
     except ImportError:
         _warn("Cython is not available; installing pure Python")
         return []
-    extensions = cythonize(
-        COMPILED,
-        build_dir="build/cython",
-        nthreads=os.cpu_count() or 1,
-        quiet=True,
-        compiler_directives={"language_level": 3, "binding": True, "embedsignature": True},
-    )
+    try:
+        extensions = cythonize(
+            COMPILED,
+            build_dir="build/cython",
+            nthreads=os.cpu_count() or 1,
+            quiet=True,
+            compiler_directives={"language_level": 3, "binding": True, "embedsignature": True},
+        )
+    except Exception as exc:  # a module Cython cannot translate: the package still works as pure Python
+        _warn(f"Cython could not translate the speed-ups ({exc}); installing pure Python")
+        return []
     _write_manifest()  # before build_py copies the package, so that wheels carry it
     return extensions
 

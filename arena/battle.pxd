@@ -1,9 +1,12 @@
 # Cython declarations for the compiled build of battle.py (setup.py); the .py stays the only source.
 # The engine's state objects become extension types with C fields: same behaviour, far cheaper attribute access.
 
+from arena.controller cimport Commands
+
 cdef class _RobotPeer:
     cdef public int index, skipped_turns, busy_turns
-    cdef public object name, controller, kind, stats, commands, scan_arc, events, state
+    cdef public Commands commands
+    cdef public object name, controller, kind, stats, scan_arc, events, state
     cdef public double x, y, box_x, box_y, heading, gun_heading, radar_heading
     cdef public double last_heading, last_gun_heading, last_radar_heading, velocity, energy, gun_heat
     cdef public bint alive, is_winner, in_collision, is_overdriving, scan, turned_radar_with_gun

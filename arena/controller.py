@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import enum
 from collections.abc import Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Protocol
 
@@ -44,32 +44,48 @@ class Colors:
     scan: Color | None = None
 
 
-@dataclass(slots=True)
 class Commands:
     """A robot's command set (Robocode's ``ExecCommands``): what it wants done from the next turn on.
 
     The remaining amounts are shared with the engine, which counts them down as it moves the robot, exactly as
-    Robocode hands the updated command set back to the robot after each turn.
+    Robocode hands the updated command set back to the robot after each turn. (A plain class with slots rather than
+    a dataclass: the compiled build makes it an extension type with C fields, ``arena/controller.pxd``.)
     """
 
-    distance_remaining: float = 0.0
-    body_turn_remaining: float = 0.0
-    gun_turn_remaining: float = 0.0
-    radar_turn_remaining: float = 0.0
-    max_velocity: float = rules.MAX_VELOCITY
-    max_turn_rate: float = rules.MAX_TURN_RATE
-    adjust_gun_for_body_turn: bool = False
-    adjust_radar_for_body_turn: bool = False
-    adjust_radar_for_gun_turn: bool = False
-    adjust_radar_for_body_turn_set: bool = False
-    fire_power: float | None = None
-    """Power of the one bullet to fire next turn, or ``None``."""
-    fire_assist_angle: float | None = None
-    """Absolute heading a ``Robot``'s fire-assisted bullet takes, or ``None``."""
-    fire_bullet: object = None
-    """The bot-side ``Bullet`` object the engine keeps updated for the next shot."""
-    scan: bool = False
-    colors: Colors = field(default_factory=Colors)
+    __slots__ = ("distance_remaining", "body_turn_remaining", "gun_turn_remaining", "radar_turn_remaining",
+                 "max_velocity", "max_turn_rate", "adjust_gun_for_body_turn", "adjust_radar_for_body_turn",
+                 "adjust_radar_for_gun_turn", "adjust_radar_for_body_turn_set", "fire_power", "fire_assist_angle",
+                 "fire_bullet", "scan", "colors")
+
+    def __init__(self, distance_remaining: float = 0.0, body_turn_remaining: float = 0.0,
+                 gun_turn_remaining: float = 0.0, radar_turn_remaining: float = 0.0,
+                 max_velocity: float = rules.MAX_VELOCITY, max_turn_rate: float = rules.MAX_TURN_RATE,
+                 adjust_gun_for_body_turn: bool = False, adjust_radar_for_body_turn: bool = False,
+                 adjust_radar_for_gun_turn: bool = False, adjust_radar_for_body_turn_set: bool = False,
+                 fire_power: float | None = None, fire_assist_angle: float | None = None,
+                 fire_bullet: object = None, scan: bool = False, colors: Colors | None = None) -> None:
+        self.distance_remaining = distance_remaining
+        self.body_turn_remaining = body_turn_remaining
+        self.gun_turn_remaining = gun_turn_remaining
+        self.radar_turn_remaining = radar_turn_remaining
+        self.max_velocity = max_velocity
+        self.max_turn_rate = max_turn_rate
+        self.adjust_gun_for_body_turn = adjust_gun_for_body_turn
+        self.adjust_radar_for_body_turn = adjust_radar_for_body_turn
+        self.adjust_radar_for_gun_turn = adjust_radar_for_gun_turn
+        self.adjust_radar_for_body_turn_set = adjust_radar_for_body_turn_set
+        self.fire_power = fire_power
+        """Power of the one bullet to fire next turn, or ``None``."""
+        self.fire_assist_angle = fire_assist_angle
+        """Absolute heading a ``Robot``'s fire-assisted bullet takes, or ``None``."""
+        self.fire_bullet = fire_bullet
+        """The bot-side ``Bullet`` object the engine keeps updated for the next shot."""
+        self.scan = scan
+        self.colors = Colors() if colors is None else colors
+
+    def __repr__(self) -> str:
+        fields = ", ".join(f"{name}={getattr(self, name)!r}" for name in Commands.__slots__)
+        return f"Commands({fields})"
 
     def validate(self) -> None:
         """Clamp or ignore out-of-range or NaN values as Robocode's ``validateCommands`` does."""

@@ -1,0 +1,28 @@
+# Cython declarations for the compiled build of robot.py (setup.py); the .py stays the only source.
+# The API's internal state lives in C fields; bots subclassing Robot are ordinary Python classes (with a __dict__).
+
+from arena.controller cimport Commands
+
+cdef class _EventManager:
+    cdef public object robot, queue, custom_events, top_event, interruptible, priorities, handlers
+    cdef public long long top_priority
+    cdef public bint wants_status
+
+cdef class Robot:
+    cdef public object _controller, _statics, _status, _saved, out, random
+    cdef public Commands _commands
+    cdef public _EventManager _events
+    cdef public double _fired_energy, _fired_heat
+    cdef public bint _stopped, _testing_condition
+
+cdef class AdvancedRobot(Robot):
+    pass
+
+cdef class RateControlRobot(AdvancedRobot):
+    cdef public double _gun_rotation_rate, _radar_rotation_rate, _turn_rate, _velocity_rate
+
+cdef class BotController:
+    cdef public object bot_class, name, kind, failure, entropy, engine, robot, _greenlet, _round_class
+    cdef public object _last_events, output
+    cdef public bint stopping
+    cdef public int bullet_count, _round_num
