@@ -60,6 +60,7 @@ class OptionalBuildExt(build_ext):
             super().build_extension(ext)
         except Exception as exc:
             _warn(f"compiling {ext.name} failed ({exc}); it stays pure Python")
+            _forget(ext.name, [HERE, Path(self.build_lib)])
 
 
 def _warn(message: str) -> None:
@@ -71,6 +72,18 @@ def _write_manifest() -> None:
 
     digests = {path[:-3].replace("/", "."): _source_digest(HERE / path) for path in COMPILED}
     MANIFEST.write_text(json.dumps(digests, indent=1, sort_keys=True) + "\n")
+
+
+def _forget(name: str, roots: list[Path]) -> None:
+    """Drop a module that failed to compile from the manifests, so that an older build of it is never used."""
+    import json
+
+    for root in roots:
+        manifest = root / "arena" / "_build_manifest.json"
+        if manifest.is_file():
+            digests = json.loads(manifest.read_text())
+            digests.pop(name, None)
+            manifest.write_text(json.dumps(digests, indent=1, sort_keys=True) + "\n")
 
 
 def _extensions() -> list:

@@ -71,6 +71,8 @@ def use_fresh_sources(names: list[str]) -> None:
         except BaseException:
             del sys.modules[name]
             raise
+        parent, _, leaf = name.rpartition(".")
+        setattr(sys.modules[parent], leaf, module)  # as the import system does for a submodule
 
 
 def compiled_modules() -> list[str]:

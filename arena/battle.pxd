@@ -1,7 +1,10 @@
 # Cython declarations for the compiled build of battle.py (setup.py); the .py stays the only source.
-# The engine's state objects become extension types with C fields: same behaviour, far cheaper attribute access.
+# The engine's state objects become extension types with C fields and the turn pipeline's private methods C
+# functions: same behaviour, far cheaper attribute access and calls.
 
 from arena.controller cimport Commands
+
+cdef double _HALF, _TWO_PI, _HALF_PI
 
 cdef class _RobotPeer:
     cdef public int index, skipped_turns, busy_turns
@@ -19,6 +22,9 @@ cdef class _BulletPeer:
     cdef public int frame
     cdef public bint active
 
+    cdef hit(self, str state)
+    cdef sync(self)
+
 cdef class Battle:
     cdef public object settings, seed, rng, positions, data_dir, robots, space, obstacles, bullets
     cdef public object results, round_results, faults
@@ -29,3 +35,42 @@ cdef class Battle:
     cdef public object _dead_this_turn, _uniforms, _watchdog, _observers
     cdef public bint _halting
     cdef public int _uniform_pos, _bullet_ids
+
+    cdef double _uniform(self) except? -1
+    cdef list _shuffled(self, list items)
+    cdef _place(self, _RobotPeer robot)
+    cdef bint _valid_spot(self, _RobotPeer robot) except -1
+    cdef _statics(self, _RobotPeer robot)
+    cdef _start_robot(self, _RobotPeer robot)
+    cdef _load_commands(self)
+    cdef _update_bullets(self)
+    cdef _check_bullet_hits_obstacle(self, _BulletPeer bullet)
+    cdef _check_bullet_hits_robot(self, _BulletPeer bullet)
+    cdef _check_bullet_hits_bullet(self, _BulletPeer bullet)
+    cdef _move_robots(self)
+    cdef _perform_move(self, _RobotPeer robot, double zap)
+    cdef _update_heading(self, _RobotPeer robot, Commands commands)
+    cdef _update_gun_heading(self, _RobotPeer robot, Commands commands)
+    cdef _update_radar_heading(self, _RobotPeer robot, Commands commands)
+    cdef _update_movement(self, _RobotPeer robot, Commands commands)
+    cdef _update_box(self, _RobotPeer robot)
+    cdef _check_wall_collision(self, _RobotPeer robot, Commands commands)
+    cdef _check_obstacle_collision(self, _RobotPeer robot, Commands commands, double last_x, double last_y)
+    cdef _check_robot_collision(self, _RobotPeer robot, Commands commands)
+    cdef _zap(self, _RobotPeer robot, double amount)
+    cdef _scan_robots(self)
+    cdef _scan(self, _RobotPeer robot)
+    cdef _handle_dead_robots(self)
+    cdef _shutdown_turn(self)
+    cdef _wake_robots(self)
+    cdef _disable(self, _RobotPeer robot, str detail)
+    cdef _punish(self, _RobotPeer robot, str reason, str detail)
+    cdef _stop_robot(self, _RobotPeer robot)
+    cdef _finish_round(self)
+    cdef _update_energy(self, _RobotPeer robot, double delta)
+    cdef _set_energy(self, _RobotPeer robot, double energy, bint reset_inactivity)
+    cdef _reset_inactive_turn_count(self, double energy_loss)
+    cdef _kill(self, _RobotPeer robot)
+    cdef _add_event(self, _RobotPeer robot, event)
+    cdef _name_for(self, _RobotPeer viewer, _RobotPeer other)
+    cdef _notify(self)

@@ -314,6 +314,7 @@ class Battle:
         self.round_over = False
         self._halting = False
         self._dead_this_turn = []
+        robot: _RobotPeer
         for robot in self.robots:
             self._place(robot)
         for robot in self.robots:
@@ -346,6 +347,7 @@ class Battle:
             with self._watchdog:
                 self._wake_robots()
             if self._halting:  # as in Robocode, a halted robot's last commands still reach the engine
+                robot: _RobotPeer
                 for robot in self.robots:
                     self._stop_robot(robot)
         self._notify()
@@ -447,6 +449,7 @@ class Battle:
     def _valid_spot(self, robot: _RobotPeer) -> bool:
         if self.obstacles and self.space.box_hits_obstacle(robot.x, robot.y):
             return False
+        other: _RobotPeer
         for other in self.robots:
             if other is not robot and other.index < robot.index and boxes_overlap(
                     robot.x, robot.y, other.box_x, other.box_y):
@@ -467,6 +470,7 @@ class Battle:
     # --- the turn pipeline ------------------------------------------------------------------------------------
     def _load_commands(self) -> None:
         """Step 2: take each robot's commands (robot index order) and fire."""
+        robot: _RobotPeer
         for robot in self.robots:
             if not robot.alive:
                 continue
@@ -505,6 +509,7 @@ class Battle:
             return
         width, height = self.settings.width, self.settings.height
         radius = rules.BULLET_RADIUS
+        bullet: _BulletPeer
         for bullet in self._shuffled(self.bullets):
             bullet.frame += 1
             if bullet.active:
@@ -570,6 +575,7 @@ class Battle:
 
     def _check_bullet_hits_bullet(self, bullet: _BulletPeer) -> None:
         ax0, ay0, ax1, ay1 = bullet.line
+        other: _BulletPeer
         for other in self._shuffled(self.bullets) if len(self.bullets) > 2 else self.bullets:
             if other is bullet or not other.active or other.owner is bullet.owner:
                 continue
@@ -578,6 +584,7 @@ class Battle:
                     or max(ay0, ay1) < min(by0, by1) or max(by0, by1) < min(ay0, ay1)):
                 continue  # the segments' bounding boxes are apart
             if segments_intersect(ax0, ay0, ax1, ay1, bx0, by0, bx1, by1):
+                b: _BulletPeer
                 for b in (bullet, other):
                     b.hit("hit_bullet")
                     b.x, b.y = b.last_x, b.last_y
@@ -591,6 +598,7 @@ class Battle:
     def _move_robots(self) -> None:
         """Step 4a: move every robot (random order), with wall and robot collisions and the inactivity zap."""
         zap = rules.INACTIVITY_ZAP if self.inactive_turn_count > self.settings.inactivity_time else 0.0
+        robot: _RobotPeer
         for robot in self._shuffled(self.robots):
             self._perform_move(robot, zap)
 
@@ -735,6 +743,7 @@ class Battle:
 
     def _check_robot_collision(self, robot: _RobotPeer, commands: Commands) -> None:
         robot.in_collision = False
+        other: _RobotPeer
         for other in self.robots:
             if other is robot or not other.alive or not boxes_overlap(robot.box_x, robot.box_y, other.box_x,
                                                                       other.box_y):
@@ -777,6 +786,7 @@ class Battle:
 
     def _scan_robots(self) -> None:
         """Step 4c: every robot whose radar or body moved (or that called scan) sweeps its radar."""
+        robot: _RobotPeer
         for robot in self._shuffled(self.robots):
             if not robot.alive:
                 continue
@@ -797,6 +807,7 @@ class Battle:
         elif sweep > math.pi:
             sweep -= _TWO_PI
         robot.scan_arc = (start, sweep)
+        other: _RobotPeer
         for other in self.robots:
             if other is robot or not other.alive:
                 continue
@@ -813,6 +824,7 @@ class Battle:
         """Step 5: placings, RobotDeathEvents and survival points for the robots that died this turn."""
         if not self._dead_this_turn:
             return
+        dead: _RobotPeer
         for dead in self._shuffled(self._dead_this_turn):
             remaining = sum(1 for r in self.robots if r.alive and r is not dead)
             dead.stats.score_death(remaining, dead.is_winner)
@@ -827,6 +839,7 @@ class Battle:
         if self.end_timer == 0:
             ended = RoundEndedEvent(time=self.time, round=self.round_num, turns=self.time,
                                     total_turns=self.total_turns)
+            robot: _RobotPeer
             for robot in self._shuffled(self.robots):
                 self._add_event(robot, ended)
                 if robot.alive and not robot.is_winner:
@@ -841,6 +854,7 @@ class Battle:
     def _wake_robots(self) -> None:
         """Steps 8-9: publish each robot's status and let it think (random order)."""
         alive = sum(1 for r in self.robots if r.alive)
+        robot: _RobotPeer
         for robot in self._shuffled(self.robots):
             if robot.finished:
                 continue
@@ -924,6 +938,7 @@ class Battle:
             robot.controller.failure = None
 
     def _finish_round(self) -> None:
+        robot: _RobotPeer
         for robot in self.robots:
             if self.round_num == self.settings.num_rounds - 1:
                 self._add_event(robot, BattleEndedEvent(time=self.time))
