@@ -2,9 +2,14 @@
 # The engine's state objects become extension types with C fields and the turn pipeline's private methods C
 # functions: same behaviour, far cheaper attribute access and calls.
 
+cimport cython
+
+from arena cimport geometry, rules
 from arena.controller cimport Commands
 
-cdef double _HALF, _TWO_PI, _HALF_PI
+cdef double _HALF, _PI, _TWO_PI, _HALF_PI, _NEAR_DELTA, _GUN_TURN_RATE, _RADAR_TURN_RATE, _RADAR_SCAN_RADIUS
+cdef double _BULLET_RADIUS, _INACTIVITY_ZAP
+cdef int _BULLET_EXPLOSION_TURNS, _MAX_EVENT_QUEUE
 
 cdef class _RobotPeer:
     cdef public int index, skipped_turns, busy_turns
@@ -37,6 +42,7 @@ cdef class Battle:
     cdef public int _uniform_pos, _bullet_ids
 
     cdef double _uniform(self) except? -1
+    @cython.locals(out=list, n=Py_ssize_t, i=Py_ssize_t, j=Py_ssize_t, pos=Py_ssize_t, uniforms=list)
     cdef list _shuffled(self, list items)
     cdef _place(self, _RobotPeer robot)
     cdef bint _valid_spot(self, _RobotPeer robot) except -1

@@ -8,15 +8,16 @@ per-turn processing orders) comes from one ``numpy.random.Generator`` made from 
 from __future__ import annotations
 
 import math
-import time as _time
 import traceback
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
+from math import atan2, cos, fmod, hypot, isnan, sin, tan
 from pathlib import Path
+from time import perf_counter
 
 import numpy as np
 
-from arena import rules
+from arena import geometry, rules
 from arena.controller import Commands, Controller, RobotKind, RobotStatics
 from arena.events import (
     BattleEndedEvent,
@@ -36,13 +37,7 @@ from arena.events import (
     SkippedTurnEvent,
     WinEvent,
 )
-from arena.geometry import (
-    ArenaSpace,
-    boxes_overlap,
-    sector_intersects_box,
-    segment_box_bounds_overlap,
-    segments_intersect,
-)
+from arena.geometry import ArenaSpace
 from arena.scoring import RobotResult, RobotStatistics, rank_results, results_table
 from arena.snapshot import BulletSnapshot, RobotSnapshot, TurnSnapshot
 from arena.watchdog import BotTimeout, Watchdog
@@ -51,8 +46,18 @@ InitialPosition = tuple[float | None, float | None, float | None]
 """A robot's fixed start: x, y and heading in degrees; ``None`` for a random value (Robocode's ``?``)."""
 
 _HALF = rules.ROBOT_HALF_SIZE
+_PI = math.pi
 _TWO_PI = 2 * math.pi
 _HALF_PI = math.pi / 2
+# the constants the turn pipeline reads every turn, as module globals (typed C constants in the compiled build)
+_NEAR_DELTA = rules.NEAR_DELTA
+_GUN_TURN_RATE = rules.GUN_TURN_RATE
+_RADAR_TURN_RATE = rules.RADAR_TURN_RATE
+_RADAR_SCAN_RADIUS = rules.RADAR_SCAN_RADIUS
+_BULLET_RADIUS = rules.BULLET_RADIUS
+_INACTIVITY_ZAP = rules.INACTIVITY_ZAP
+_BULLET_EXPLOSION_TURNS = rules.BULLET_EXPLOSION_TURNS
+_MAX_EVENT_QUEUE = rules.MAX_EVENT_QUEUE
 
 
 @dataclass(frozen=True, slots=True)
@@ -174,9 +179,9 @@ class _BulletPeer:
         self.heading = heading
         self.power = power
         self.speed = rules.bullet_speed(power)
-        self.step_x = self.speed * math.sin(heading)
+        self.step_x = self.speed * sin(heading)
         """One turn's move along x: Robocode's ``v * sin(heading)``, the same value every turn."""
-        self.step_y = self.speed * math.cos(heading)
+        self.step_y = self.speed * cos(heading)
         self.state = "fired"
         self.active = True
         """Still flying: 'fired' or 'moving'."""
@@ -451,7 +456,7 @@ class Battle:
             return False
         other: _RobotPeer
         for other in self.robots:
-            if other is not robot and other.index < robot.index and boxes_overlap(
+            if other is not robot and other.index < robot.index and geometry.boxes_overlap(
                     robot.x, robot.y, other.box_x, other.box_y):
                 return False
         return True
@@ -508,7 +513,7 @@ class Battle:
         if not self.bullets:
             return
         width, height = self.settings.width, self.settings.height
-        radius = rules.BULLET_RADIUS
+        radius = _BULLET_RADIUS
         bullet: _BulletPeer
         for bullet in self._shuffled(self.bullets):
             bullet.frame += 1
@@ -530,7 +535,7 @@ class Battle:
             if bullet.active:
                 if bullet.state == "fired" and bullet.frame > 0:
                     bullet.state = "moving"
-            elif bullet.frame >= rules.BULLET_EXPLOSION_TURNS:
+            elif bullet.frame >= _BULLET_EXPLOSION_TURNS:
                 bullet.state = "inactive"
             bullet.sync()
         self.bullets = [b for b in self.bullets if b.state != "inactive"]
@@ -548,7 +553,8 @@ class Battle:
     def _check_bullet_hits_robot(self, bullet: _BulletPeer) -> None:
         x0, y0, x1, y1 = bullet.line
         hit = [r for r in self.robots
-               if r.alive and r is not bullet.owner and segment_box_bounds_overlap(x0, y0, x1, y1, r.box_x, r.box_y)
+               if r.alive and r is not bullet.owner
+               and geometry.segment_box_bounds_overlap(x0, y0, x1, y1, r.box_x, r.box_y)
                and self.space.segment_hits_tank(r.index, x0, y0, x1, y1)]
         if not hit:
             return
@@ -566,7 +572,7 @@ class Battle:
         self._update_energy(owner, rules.bullet_hit_bonus(bullet.power))
         bullet.sync()
         self._add_event(victim, HitByBulletEvent(
-            time=self.time, bearing_radians=rules.normal_relative_angle(bullet.heading + math.pi - victim.heading),
+            time=self.time, bearing_radians=rules.normal_relative_angle(bullet.heading + _PI - victim.heading),
             bullet=bullet.bullet))
         self._add_event(owner, BulletHitEvent(time=self.time, name=self._name_for(owner, victim),
                                               energy=victim.energy, bullet=bullet.bullet))
@@ -583,7 +589,7 @@ class Battle:
             if (max(ax0, ax1) < min(bx0, bx1) or max(bx0, bx1) < min(ax0, ax1)
                     or max(ay0, ay1) < min(by0, by1) or max(by0, by1) < min(ay0, ay1)):
                 continue  # the segments' bounding boxes are apart
-            if segments_intersect(ax0, ay0, ax1, ay1, bx0, by0, bx1, by1):
+            if geometry.segments_intersect(ax0, ay0, ax1, ay1, bx0, by0, bx1, by1):
                 b: _BulletPeer
                 for b in (bullet, other):
                     b.hit("hit_bullet")
@@ -597,7 +603,7 @@ class Battle:
 
     def _move_robots(self) -> None:
         """Step 4a: move every robot (random order), with wall and robot collisions and the inactivity zap."""
-        zap = rules.INACTIVITY_ZAP if self.inactive_turn_count > self.settings.inactivity_time else 0.0
+        zap = _INACTIVITY_ZAP if self.inactive_turn_count > self.settings.inactivity_time else 0.0
         robot: _RobotPeer
         for robot in self._shuffled(self.robots):
             self._perform_move(robot, zap)
@@ -650,7 +656,7 @@ class Battle:
     def _update_gun_heading(self, robot: _RobotPeer, commands: Commands) -> None:
         remaining = commands.gun_turn_remaining
         if remaining != 0:
-            step = rules.turn_step(remaining, rules.GUN_TURN_RATE)
+            step = rules.turn_step(remaining, _GUN_TURN_RATE)
             robot.gun_heading += step
             robot.radar_heading += step
             if commands.adjust_radar_for_gun_turn:
@@ -661,7 +667,7 @@ class Battle:
     def _update_radar_heading(self, robot: _RobotPeer, commands: Commands) -> None:
         remaining = commands.radar_turn_remaining
         if remaining != 0:
-            step = rules.turn_step(remaining, rules.RADAR_TURN_RATE)
+            step = rules.turn_step(remaining, _RADAR_TURN_RATE)
             robot.radar_heading += step
             commands.radar_turn_remaining = 0.0 if step == remaining else remaining - step
         robot.radar_heading = rules.normal_absolute_angle(robot.radar_heading)
@@ -673,15 +679,15 @@ class Battle:
             return
         velocity = rules.new_velocity(robot.velocity, distance, commands.max_velocity)
         robot.velocity = velocity
-        if abs(velocity) < rules.NEAR_DELTA and robot.is_overdriving:
+        if abs(velocity) < _NEAR_DELTA and robot.is_overdriving:
             distance = 0.0
             robot.is_overdriving = False
-        if distance * velocity >= 0 or math.isnan(distance * velocity):
+        if distance * velocity >= 0 or isnan(distance * velocity):
             robot.is_overdriving = rules.stopping_distance(velocity) > abs(distance)
         commands.distance_remaining = distance - velocity
         if velocity != 0:
-            robot.x += velocity * math.sin(robot.heading)
-            robot.y += velocity * math.cos(robot.heading)
+            robot.x += velocity * sin(robot.heading)
+            robot.y += velocity * cos(robot.heading)
             self._update_box(robot)
 
     def _update_box(self, robot: _RobotPeer) -> None:
@@ -705,8 +711,8 @@ class Battle:
         if y < _HALF:
             fix_y, wall = _HALF - y, "south"
         self._add_event(robot, HitWallEvent(time=self.time, bearing_radians=rules.wall_bearing(heading, wall)))
-        if math.fmod(heading, _HALF_PI) != 0:
-            tan_heading = math.tan(heading)
+        if fmod(heading, _HALF_PI) != 0:
+            tan_heading = tan(heading)
             if fix_x == 0:
                 fix_x = fix_y * tan_heading
             elif fix_y == 0:  # noqa: SIM114 - the branches mirror Robocode's, in its order
@@ -731,7 +737,7 @@ class Battle:
         if shape is None:
             return
         point = shape.point_query((robot.x, robot.y)).point
-        bearing = math.atan2(point[0] - robot.x, point[1] - robot.y) - robot.heading
+        bearing = atan2(point[0] - robot.x, point[1] - robot.y) - robot.heading
         self._add_event(robot, HitWallEvent(time=self.time, bearing_radians=rules.normal_relative_angle(bearing)))
         if robot.kind.takes_wall_damage:
             self._set_energy(robot, robot.energy - rules.wall_hit_damage(robot.velocity), reset_inactivity=False)
@@ -745,18 +751,18 @@ class Battle:
         robot.in_collision = False
         other: _RobotPeer
         for other in self.robots:
-            if other is robot or not other.alive or not boxes_overlap(robot.box_x, robot.box_y, other.box_x,
-                                                                      other.box_y):
+            if other is robot or not other.alive or not geometry.boxes_overlap(robot.box_x, robot.box_y,
+                                                                               other.box_x, other.box_y):
                 continue
-            angle = math.atan2(other.x - robot.x, other.y - robot.y)
+            angle = atan2(other.x - robot.x, other.y - robot.y)
             bearing = rules.normal_relative_angle(angle - robot.heading)
             velocity = robot.velocity
             if not ((velocity > 0 and -_HALF_PI < bearing < _HALF_PI)
                     or (velocity < 0 and (bearing < -_HALF_PI or bearing > _HALF_PI))):
                 continue
             robot.in_collision = True
-            robot.x -= velocity * math.sin(robot.heading)
-            robot.y -= velocity * math.cos(robot.heading)
+            robot.x -= velocity * sin(robot.heading)
+            robot.y -= velocity * cos(robot.heading)
             robot.velocity = 0.0
             commands.distance_remaining = 0.0
             robot.stats.score_ram_damage(other.name)
@@ -769,7 +775,7 @@ class Battle:
                                                  bearing_radians=bearing, energy=other.energy, is_my_fault=True))
             self._add_event(other, HitRobotEvent(
                 time=self.time, name=self._name_for(other, robot),
-                bearing_radians=rules.normal_relative_angle(math.pi + angle - other.heading), energy=robot.energy,
+                bearing_radians=rules.normal_relative_angle(_PI + angle - other.heading), energy=robot.energy,
                 is_my_fault=False))
         if robot.in_collision:
             robot.state = "hit_robot"
@@ -802,23 +808,23 @@ class Battle:
     def _scan(self, robot: _RobotPeer) -> None:
         start = robot.last_radar_heading
         sweep = robot.radar_heading - start
-        if sweep < -math.pi:
+        if sweep < -_PI:
             sweep += _TWO_PI
-        elif sweep > math.pi:
+        elif sweep > _PI:
             sweep -= _TWO_PI
         robot.scan_arc = (start, sweep)
         other: _RobotPeer
         for other in self.robots:
             if other is robot or not other.alive:
                 continue
-            if sector_intersects_box(robot.x, robot.y, rules.RADAR_SCAN_RADIUS, start, sweep, other.box_x,
+            if geometry.sector_intersects_box(robot.x, robot.y, _RADAR_SCAN_RADIUS, start, sweep, other.box_x,
                                      other.box_y) and not (
                     self.obstacles and self.space.segment_hits_obstacle(robot.x, robot.y, other.x, other.y)):
                 dx, dy = other.x - robot.x, other.y - robot.y
                 self._add_event(robot, ScannedRobotEvent(
                     time=self.time, name=self._name_for(robot, other), energy=other.energy,
-                    bearing_radians=rules.normal_relative_angle(math.atan2(dx, dy) - robot.heading),
-                    distance=math.hypot(dx, dy), heading_radians=other.heading, velocity=other.velocity))
+                    bearing_radians=rules.normal_relative_angle(atan2(dx, dy) - robot.heading),
+                    distance=hypot(dx, dy), heading_radians=other.heading, velocity=other.velocity))
 
     def _handle_dead_robots(self) -> None:
         """Step 5: placings, RobotDeathEvents and survival points for the robots that died this turn."""
@@ -889,7 +895,7 @@ class Battle:
             controller.failure = traceback.format_exc()
         finally:
             watchdog.stop()
-        elapsed = _time.perf_counter() - started
+        elapsed = perf_counter() - started
         if controller.failure is not None:
             self._disable(robot, controller.failure)
             return
@@ -984,7 +990,7 @@ class Battle:
     def _add_event(self, robot: _RobotPeer, event: Event) -> None:
         if robot.finished:
             return
-        if len(robot.events) > rules.MAX_EVENT_QUEUE and not event.CRITICAL:
+        if len(robot.events) > _MAX_EVENT_QUEUE and not event.CRITICAL:
             return
         robot.events.append(event)
 

@@ -9,12 +9,16 @@ are plain arithmetic here, so they match the real engine to the last bit.
 from __future__ import annotations
 
 import math
+from math import asin, atan2, cos, hypot, sin, sqrt
 
 import pymunk
 
 from arena import rules
 
 _HALF_DIAGONAL = rules.ROBOT_HALF_SIZE * math.sqrt(2.0)
+_SIZE = rules.ROBOT_SIZE
+_HALF = rules.ROBOT_HALF_SIZE
+_TWO_PI = 2 * math.pi
 
 TANK_CATEGORY = 0b001
 """pymunk collision category of tank boxes."""
@@ -126,8 +130,7 @@ class ArenaSpace:
 
 def boxes_overlap(x0: float, y0: float, x1: float, y1: float) -> bool:
     """True if two robot boxes centred on (x0, y0) and (x1, y1) overlap strictly (touching is not a collision)."""
-    size = rules.ROBOT_SIZE
-    return abs(x0 - x1) < size and abs(y0 - y1) < size
+    return abs(x0 - x1) < _SIZE and abs(y0 - y1) < _SIZE
 
 
 def box_overlaps_polygon(left: float, bottom: float, right: float, top: float,
@@ -152,7 +155,7 @@ def box_overlaps_polygon(left: float, bottom: float, right: float, top: float,
 
 def segment_box_bounds_overlap(x0: float, y0: float, x1: float, y1: float, cx: float, cy: float) -> bool:
     """Broad phase: True if the segment's bounding box touches the robot box centred on (cx, cy)."""
-    half = rules.ROBOT_HALF_SIZE
+    half = _HALF
     return (min(x0, x1) <= cx + half and max(x0, x1) >= cx - half
             and min(y0, y1) <= cy + half and max(y0, y1) >= cy - half)
 
@@ -210,35 +213,35 @@ def sector_intersects_box(cx: float, cy: float, radius: float, start: float, swe
     move still sees what lies on its line, as in Robocode. Cheap angular tests decide most cases; the exact
     edge tests run only for a box near the sector's boundary.
     """
-    half = rules.ROBOT_HALF_SIZE
+    half = _HALF
     dx, dy = tx - cx, ty - cy
-    distance = math.hypot(dx, dy)
+    distance = hypot(dx, dy)
     if distance - _HALF_DIAGONAL > radius:
         return False
     if abs(dx) <= half and abs(dy) <= half:
         return True  # the box covers the centre of the sector
-    bearing = math.atan2(dx, dy)
+    bearing = atan2(dx, dy)
     if distance > _HALF_DIAGONAL:  # farther than the box's corners: it spans less than 180 degrees
-        spread = math.asin(_HALF_DIAGONAL / distance)
+        spread = asin(_HALF_DIAGONAL / distance)
         lo = (sweep if sweep < 0.0 else 0.0) - spread
         hi = (sweep if sweep > 0.0 else 0.0) + spread
         offset = rules.normal_relative_angle(bearing - start)
-        if not (lo <= offset <= hi or lo <= offset + 2 * math.pi <= hi or lo <= offset - 2 * math.pi <= hi):
+        if not (lo <= offset <= hi or lo <= offset + _TWO_PI <= hi or lo <= offset - _TWO_PI <= hi):
             return False  # the box lies wholly outside the swept angle
     if sweep != 0.0 and distance <= radius and _angle_in_sweep(bearing, start, sweep):
         return True  # the box's centre is inside the sector
     left, bottom, right, top = tx - half, ty - half, tx + half, ty + half
-    start_x, start_y = cx + radius * math.sin(start), cy + radius * math.cos(start)
+    start_x, start_y = cx + radius * sin(start), cy + radius * cos(start)
     if segment_intersects_box(cx, cy, start_x, start_y, left, bottom, right, top):
         return True
     if sweep == 0.0:
         return False
-    end_x, end_y = cx + radius * math.sin(start + sweep), cy + radius * math.cos(start + sweep)
+    end_x, end_y = cx + radius * sin(start + sweep), cy + radius * cos(start + sweep)
     if segment_intersects_box(cx, cy, end_x, end_y, left, bottom, right, top):
         return True
     for px, py in ((left, bottom), (left, top), (right, bottom), (right, top)):
         ddx, ddy = px - cx, py - cy
-        if math.hypot(ddx, ddy) <= radius and _angle_in_sweep(math.atan2(ddx, ddy), start, sweep):
+        if hypot(ddx, ddy) <= radius and _angle_in_sweep(atan2(ddx, ddy), start, sweep):
             return True
     return _arc_crosses_box(cx, cy, radius, start, sweep, left, bottom, right, top)
 
@@ -256,10 +259,10 @@ def _arc_crosses_box(cx: float, cy: float, radius: float, start: float, sweep: f
         disc = b * b - 4 * a * c
         if disc < 0:
             continue
-        root = math.sqrt(disc)
+        root = sqrt(disc)
         for t in ((-b - root) / (2 * a), (-b + root) / (2 * a)):
             if 0.0 <= t <= 1.0:
                 px, py = x0 + t * dx - cx, y0 + t * dy - cy
-                if _angle_in_sweep(math.atan2(px, py), start, sweep):
+                if _angle_in_sweep(atan2(px, py), start, sweep):
                     return True
     return False

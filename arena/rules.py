@@ -14,6 +14,10 @@ from typing import TypeVar
 import numpy as np
 
 Number = TypeVar("Number", float, np.ndarray)
+# module-level names for what the formulas use every call: a global is cheaper to reach than a module attribute
+_ndarray = np.ndarray
+_fmod = math.fmod
+_PI = math.pi
 _TWO_PI = 2 * math.pi
 
 # --- geometry ---------------------------------------------------------------------------------------------------
@@ -107,7 +111,7 @@ def turn_rate_degrees(velocity: Number) -> Number:
 
 def turn_step(remaining: Number, rate: Number) -> Number:
     """The part of a signed remaining turn done in one turn at ``rate``: all of it if it is smaller."""
-    if isinstance(remaining, np.ndarray) or isinstance(rate, np.ndarray):
+    if isinstance(remaining, _ndarray) or isinstance(rate, _ndarray):
         return np.where(np.abs(remaining) < rate, remaining, np.copysign(rate, remaining))
     if -rate < remaining < rate:
         return remaining
@@ -116,7 +120,7 @@ def turn_step(remaining: Number, rate: Number) -> Number:
 
 def bullet_damage(power: Number) -> Number:
     """Damage a bullet of this power does to the robot it hits: 4p, plus 2(p-1) above power 1."""
-    extra = np.maximum(power - 1, 0.0) if isinstance(power, np.ndarray) else max(power - 1, 0.0)
+    extra = np.maximum(power - 1, 0.0) if isinstance(power, _ndarray) else max(power - 1, 0.0)
     return 4 * power + 2 * extra
 
 
@@ -138,19 +142,19 @@ def gun_heat(power: Number) -> Number:
 def wall_hit_damage(velocity: Number) -> Number:
     """Energy an AdvancedRobot loses when it hits a wall at this velocity: max(|v|/2 - 1, 0)."""
     damage = abs(velocity) / 2 - 1
-    return np.maximum(damage, 0.0) if isinstance(damage, np.ndarray) else max(damage, 0.0)
+    return np.maximum(damage, 0.0) if isinstance(damage, _ndarray) else max(damage, 0.0)
 
 
 def clamp_bullet_power(power: Number, energy: Number) -> Number:
     """Power actually fired: the request clamped to [0.1, 3], then to the robot's energy."""
-    if isinstance(power, np.ndarray) or isinstance(energy, np.ndarray):
+    if isinstance(power, _ndarray) or isinstance(energy, _ndarray):
         return np.minimum(energy, np.clip(power, MIN_BULLET_POWER, MAX_BULLET_POWER))
     return min(energy, min(max(power, MIN_BULLET_POWER), MAX_BULLET_POWER))
 
 
 def max_velocity_for_distance(distance: Number) -> Number:
     """Largest speed from which a robot can still stop exactly on ``distance`` braking at 2 px/turn."""
-    if isinstance(distance, np.ndarray):
+    if isinstance(distance, _ndarray):
         with np.errstate(invalid="ignore"):
             decel_time = np.maximum(1.0, np.ceil((np.sqrt((4 * 2 / DECELERATION) * distance + 1) - 1) / 2))
             decel_dist = (decel_time / 2.0) * (decel_time - 1) * DECELERATION
@@ -167,14 +171,14 @@ def _max_decel(speed: Number) -> Number:
     """Speed change available in one turn to a robot moving against its goal (brake at 2, then speed up at 1)."""
     decel_time = speed / DECELERATION
     accel_time = 1 - decel_time
-    if isinstance(speed, np.ndarray):
+    if isinstance(speed, _ndarray):
         return np.minimum(1.0, decel_time) * DECELERATION + np.maximum(0.0, accel_time) * ACCELERATION
     return min(1.0, decel_time) * DECELERATION + max(0.0, accel_time) * ACCELERATION
 
 
 def new_velocity(velocity: Number, distance: Number, max_velocity: Number = MAX_VELOCITY) -> Number:
     """Velocity after one turn of driving toward a signed remaining distance (Robocode 1.9 movement rules)."""
-    if isinstance(velocity, np.ndarray) or isinstance(distance, np.ndarray) or isinstance(max_velocity, np.ndarray):
+    if isinstance(velocity, _ndarray) or isinstance(distance, _ndarray) or isinstance(max_velocity, _ndarray):
         return _new_velocity_array(velocity, distance, max_velocity)
     if distance < 0:
         return -new_velocity(-velocity, -distance, max_velocity)
@@ -198,7 +202,7 @@ def _new_velocity_array(velocity: Number, distance: Number, max_velocity: Number
 
 def stopping_distance(velocity: Number) -> Number:
     """Distance covered while braking to a stop from this speed: 8 -> 12 px."""
-    if isinstance(velocity, np.ndarray):
+    if isinstance(velocity, _ndarray):
         speed = np.abs(velocity.astype(np.float64))
         covered = np.zeros_like(speed)
         while np.any(speed > 0):
@@ -217,41 +221,41 @@ def stopping_distance(velocity: Number) -> Number:
 # of the dividend), so that tiny negative angles stay tiny negative angles exactly as in the real engine.
 def normal_absolute_angle(angle: Number) -> Number:
     """Angle in radians normalised to [0, 2pi)."""
-    if isinstance(angle, np.ndarray):
+    if isinstance(angle, _ndarray):
         angle = np.fmod(angle, _TWO_PI)
         return np.where(angle >= 0, angle, angle + _TWO_PI)
-    angle = math.fmod(angle, _TWO_PI)
+    angle = _fmod(angle, _TWO_PI)
     return angle if angle >= 0 else angle + _TWO_PI
 
 
 def normal_relative_angle(angle: Number) -> Number:
     """Angle in radians normalised to [-pi, pi)."""
-    if isinstance(angle, np.ndarray):
+    if isinstance(angle, _ndarray):
         angle = np.fmod(angle, _TWO_PI)
-        return np.where(angle >= 0, np.where(angle < math.pi, angle, angle - _TWO_PI),
-                        np.where(angle >= -math.pi, angle, angle + _TWO_PI))
-    angle = math.fmod(angle, _TWO_PI)
+        return np.where(angle >= 0, np.where(angle < _PI, angle, angle - _TWO_PI),
+                        np.where(angle >= -_PI, angle, angle + _TWO_PI))
+    angle = _fmod(angle, _TWO_PI)
     if angle >= 0:
-        return angle if angle < math.pi else angle - _TWO_PI
-    return angle if angle >= -math.pi else angle + _TWO_PI
+        return angle if angle < _PI else angle - _TWO_PI
+    return angle if angle >= -_PI else angle + _TWO_PI
 
 
 def normal_absolute_angle_degrees(angle: Number) -> Number:
     """Angle in degrees normalised to [0, 360)."""
-    if isinstance(angle, np.ndarray):
+    if isinstance(angle, _ndarray):
         angle = np.fmod(angle, 360.0)
         return np.where(angle >= 0, angle, angle + 360.0)
-    angle = math.fmod(angle, 360.0)
+    angle = _fmod(angle, 360.0)
     return angle if angle >= 0 else angle + 360.0
 
 
 def normal_relative_angle_degrees(angle: Number) -> Number:
     """Angle in degrees normalised to [-180, 180)."""
-    if isinstance(angle, np.ndarray):
+    if isinstance(angle, _ndarray):
         angle = np.fmod(angle, 360.0)
         return np.where(angle >= 0, np.where(angle < 180.0, angle, angle - 360.0),
                         np.where(angle >= -180.0, angle, angle + 360.0))
-    angle = math.fmod(angle, 360.0)
+    angle = _fmod(angle, 360.0)
     if angle >= 0:
         return angle if angle < 180.0 else angle - 360.0
     return angle if angle >= -180.0 else angle + 360.0
@@ -260,17 +264,17 @@ def normal_relative_angle_degrees(angle: Number) -> Number:
 def normal_near_absolute_angle(angle: Number) -> Number:
     """Angle normalised to [0, 2pi) and snapped to 0, pi/2, pi or 3pi/2 when within 1e-5 of one of them."""
     angle = normal_absolute_angle(angle)
-    if isinstance(angle, np.ndarray):
+    if isinstance(angle, _ndarray):
         snapped = angle.copy()
-        for target, value in ((0.0, 0.0), (math.pi / 2, math.pi / 2), (math.pi, math.pi),
-                              (3 * math.pi / 2, 3 * math.pi / 2), (2 * math.pi, 0.0)):
+        for target, value in ((0.0, 0.0), (_PI / 2, _PI / 2), (_PI, _PI),
+                              (3 * _PI / 2, 3 * _PI / 2), (2 * _PI, 0.0)):
             snapped = np.where(np.abs(angle - target) < NEAR_DELTA, value, snapped)
         return snapped
     if is_near(angle, 0.0):
         return 0.0
-    for target in (math.pi / 2, math.pi, 3 * math.pi / 2, 2 * math.pi):
+    for target in (_PI / 2, _PI, 3 * _PI / 2, 2 * _PI):
         if is_near(angle, target):
-            return target if target < 2 * math.pi else 0.0
+            return target if target < 2 * _PI else 0.0
     return angle
 
 
@@ -281,7 +285,7 @@ def is_near(value1: float, value2: float) -> bool:
 
 def wall_bearing(heading: float, wall: str) -> float:
     """Bearing of a wall ('north', 'east', 'south', 'west') relative to a body heading, in [-pi, pi)."""
-    absolute = {"north": 0.0, "east": math.pi / 2, "south": math.pi, "west": 3 * math.pi / 2}[wall]
+    absolute = {"north": 0.0, "east": _PI / 2, "south": _PI, "west": 3 * _PI / 2}[wall]
     return normal_relative_angle(absolute - heading)
 
 

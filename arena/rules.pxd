@@ -1,0 +1,19 @@
+# Cython declarations for the compiled build of rules.py (setup.py); the .py stays the only source.
+# The formulas the engine calls every turn become C-callable (arguments stay Python objects: they take floats
+# and numpy arrays alike).
+
+cpdef turn_rate(velocity)
+cpdef turn_step(remaining, rate)
+cpdef bullet_damage(power)
+cpdef bullet_hit_bonus(power)
+cpdef bullet_speed(power)
+cpdef gun_heat(power)
+cpdef wall_hit_damage(velocity)
+cpdef clamp_bullet_power(power, energy)
+cpdef max_velocity_for_distance(distance)
+cpdef _max_decel(speed)
+cpdef new_velocity(velocity, distance, max_velocity=*)
+cpdef stopping_distance(velocity)
+cpdef normal_absolute_angle(angle)
+cpdef normal_relative_angle(angle)
+cpdef normal_near_absolute_angle(angle)
