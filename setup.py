@@ -20,15 +20,18 @@ from setuptools import setup
 from setuptools.command.build_ext import build_ext
 
 HERE = Path(__file__).resolve().parent
-# The turn pipeline: engine, geometry, rules, the bot API. Order does not matter.
-COMPILED = [
-    "arena/rules.py",
-    "arena/geometry.py",
-    "arena/controller.py",
-    "arena/scoring.py",
-    "arena/battle.py",
-    "bots/robot.py",
-]
+# The turn pipeline: engine, geometry, rules, the bot API, each with its Cython directives beyond the defaults.
+# The bot API's annotations say what bots may pass; they stay Python objects there rather than C types.
+COMPILED = {
+    "arena/rules.py": {},
+    "arena/geometry.py": {},
+    "arena/controller.py": {},
+    "arena/scoring.py": {},
+    "arena/watchdog.py": {},
+    "arena/battle.py": {},
+    "bots/robot.py": {"annotation_typing": False},
+}
+DIRECTIVES = {"language_level": 3, "binding": True, "embedsignature": True}
 MANIFEST = HERE / "arena" / "_build_manifest.json"
 
 
@@ -96,13 +99,12 @@ def _extensions() -> list:
         _warn("Cython is not available; installing pure Python")
         return []
     try:
-        extensions = cythonize(
-            COMPILED,
-            build_dir="build/cython",
-            nthreads=os.cpu_count() or 1,
-            quiet=True,
-            compiler_directives={"language_level": 3, "binding": True, "embedsignature": True},
-        )
+        extensions = [
+            extension
+            for path, directives in COMPILED.items()
+            for extension in cythonize([path], build_dir="build/cython", quiet=True,
+                                       compiler_directives={**DIRECTIVES, **directives})
+        ]
     except Exception as exc:  # a module Cython cannot translate: the package still works as pure Python
         _warn(f"Cython could not translate the speed-ups ({exc}); installing pure Python")
         return []

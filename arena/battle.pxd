@@ -6,6 +6,7 @@ cimport cython
 
 from arena cimport geometry, rules
 from arena.controller cimport Commands
+from arena.watchdog cimport Watchdog
 
 cdef double _HALF, _PI, _TWO_PI, _HALF_PI, _NEAR_DELTA, _GUN_TURN_RATE, _RADAR_TURN_RATE, _RADAR_SCAN_RADIUS
 cdef double _BULLET_RADIUS, _INACTIVITY_ZAP
@@ -37,7 +38,8 @@ cdef class Battle:
     cdef public long long total_turns  # a training run can pass 2**31 turns
     cdef public double inactivity_energy
     cdef public bint round_over
-    cdef public object _dead_this_turn, _uniforms, _watchdog, _observers
+    cdef public object _dead_this_turn, _uniforms, _observers
+    cdef public Watchdog _watchdog
     cdef public bint _halting
     cdef public int _uniform_pos, _bullet_ids
 
@@ -80,3 +82,4 @@ cdef class Battle:
     cdef _add_event(self, _RobotPeer robot, event)
     cdef _name_for(self, _RobotPeer viewer, _RobotPeer other)
     cdef _notify(self)
+    cdef _call_controller(self, _RobotPeer robot, call, tuple args, bint first_turn)

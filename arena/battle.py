@@ -58,6 +58,7 @@ _BULLET_RADIUS = rules.BULLET_RADIUS
 _INACTIVITY_ZAP = rules.INACTIVITY_ZAP
 _BULLET_EXPLOSION_TURNS = rules.BULLET_EXPLOSION_TURNS
 _MAX_EVENT_QUEUE = rules.MAX_EVENT_QUEUE
+_new_tuple = tuple.__new__
 
 
 @dataclass(frozen=True, slots=True)
@@ -469,8 +470,8 @@ class Battle:
 
     def _start_robot(self, robot: _RobotPeer) -> None:
         status = self._status(robot)
-        self._call_controller(robot, robot.controller.start_round, self._statics(robot), robot.commands, status,
-                              first_turn=True)
+        self._call_controller(robot, robot.controller.start_round, (self._statics(robot), robot.commands, status),
+                              True)
 
     # --- the turn pipeline ------------------------------------------------------------------------------------
     def _load_commands(self) -> None:
@@ -878,10 +879,10 @@ class Battle:
             status = self._status(robot, alive)
             events = robot.events
             robot.events = []
-            self._call_controller(robot, robot.controller.think, status, events)
+            self._call_controller(robot, robot.controller.think, (status, events), False)
 
-    def _call_controller(self, robot: _RobotPeer, call: Callable[..., None], *args: object,
-                         first_turn: bool = False) -> None:
+    def _call_controller(self, robot: _RobotPeer, call: Callable[..., None], args: tuple,
+                         first_turn: bool) -> None:
         """Run a robot's code with the watchdog armed; turn its faults into disabling, not crashes."""
         controller = robot.controller
         watchdog = self._watchdog
@@ -1004,10 +1005,11 @@ class Battle:
         if alive is None:
             alive = sum(1 for r in self.robots if r.alive)
         others = alive - (1 if robot.alive else 0)
-        return RobotStatus(robot.energy, robot.x, robot.y, robot.heading, robot.gun_heading, robot.radar_heading,
-                           robot.velocity, c.body_turn_remaining, c.gun_turn_remaining, c.radar_turn_remaining,
-                           c.distance_remaining, robot.gun_heat, others, 0, self.round_num,
-                           self.settings.num_rounds, self.time)
+        # tuple.__new__ skips the named tuple's Python-level __new__: half the cost, once per robot per turn
+        return _new_tuple(RobotStatus, (
+            robot.energy, robot.x, robot.y, robot.heading, robot.gun_heading, robot.radar_heading, robot.velocity,
+            c.body_turn_remaining, c.gun_turn_remaining, c.radar_turn_remaining, c.distance_remaining, robot.gun_heat,
+            others, 0, self.round_num, self.settings.num_rounds, self.time))
 
     def _notify(self) -> None:
         if self._observers:

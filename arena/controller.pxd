@@ -6,3 +6,5 @@ cdef class Commands:
     cdef public bint adjust_gun_for_body_turn, adjust_radar_for_body_turn, adjust_radar_for_gun_turn
     cdef public bint adjust_radar_for_body_turn_set, scan
     cdef public object fire_power, fire_assist_angle, fire_bullet, colors
+
+    cpdef validate(self)

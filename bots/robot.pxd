@@ -8,6 +8,9 @@ cdef class _EventManager:
     cdef public long long top_priority
     cdef public bint wants_status
 
+    cpdef new_turn(self, status, events=*)
+    cpdef process_events(self, time)
+
 cdef class Robot:
     cdef public object _controller, _statics, _status, _saved, out, random
     cdef public Commands _commands
