@@ -18,7 +18,7 @@ from tournaments.report import SUMMARY_JSON
 from tournaments.schedule import schedule
 from tournaments.store import MATCHES_FILE, ResultStore
 
-ROUNDS = 8
+ROUNDS = 30  # enough matches that the kill always lands while the tournament runs (the engine is fast)
 
 
 def _command(out: Path, *extra: str) -> list[str]:
