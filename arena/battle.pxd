@@ -82,4 +82,5 @@ cdef class Battle:
     cdef _add_event(self, _RobotPeer robot, event)
     cdef _name_for(self, _RobotPeer viewer, _RobotPeer other)
     cdef _notify(self)
+    cdef _status(self, _RobotPeer robot, alive)
     cdef _call_controller(self, _RobotPeer robot, call, tuple args, bint first_turn)

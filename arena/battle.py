@@ -469,7 +469,7 @@ class Battle:
                             s.num_rounds, s.inactivity_time, len(self.robots), data_dir)
 
     def _start_robot(self, robot: _RobotPeer) -> None:
-        status = self._status(robot)
+        status = self._status(robot, sum(1 for r in self.robots if r.alive))
         self._call_controller(robot, robot.controller.start_round, (self._statics(robot), robot.commands, status),
                               True)
 
@@ -1000,10 +1000,13 @@ class Battle:
             return f"#{other.index + 1}"
         return other.name
 
-    def _status(self, robot: _RobotPeer, alive: int | None = None) -> RobotStatus:
+    def _status(self, robot: _RobotPeer, alive) -> RobotStatus:
+        """The robot's status for its next turn; ``alive`` (an int) robots are alive in the battle.
+
+        ``alive`` has no annotation: Cython reads ``int`` as a Python int, which its declaration in battle.pxd
+        (a C method) cannot spell.
+        """
         c = robot.commands
-        if alive is None:
-            alive = sum(1 for r in self.robots if r.alive)
         others = alive - (1 if robot.alive else 0)
         # tuple.__new__ skips the named tuple's Python-level __new__: half the cost, once per robot per turn
         return _new_tuple(RobotStatus, (
