@@ -17,9 +17,12 @@ from arena.controller import Colors, Commands, Controller, RobotKind, RobotStati
 from arena.scoring import RobotResult
 from arena.snapshot import BulletSnapshot, RobotSnapshot, TurnSnapshot
 
+compiled_modules = _compiled.compiled_modules
+
 __all__ = [
     "Battle", "BattleResults", "BattleSettings", "BotFault", "BulletSnapshot", "Colors", "Commands", "Controller",
     "InitialPosition", "RobotKind", "RobotResult", "RobotSnapshot", "RobotStatics", "RoundResult", "TurnSnapshot",
+    "compiled_modules",
 ]
 
 

@@ -3,7 +3,8 @@
 Both engines are timed from outside as whole commands in the same run (interpreter or JVM start included), and
 tankarena also in-process; wall time and CPU time (Robocode runs the engine and each robot on threads of their own,
 tankarena everything on one core) are both reported.
-Usage: ``python benchmarks/speed.py [--rounds 100] [--seed 1] [--repeats 2]``.
+Usage: ``python benchmarks/speed.py [--rounds 100] [--seed 1] [--repeats 2]``. It prints which modules ran compiled
+(setup.py's Cython build); ``TANKARENA_PURE_PYTHON=1 python benchmarks/speed.py`` measures the pure-Python engine.
 """
 
 from __future__ import annotations
@@ -61,7 +62,10 @@ def main() -> None:
             run = run_battle(["sample.SpinBot", "sample.Walls"], args.rounds, seed=args.seed + repeat)
             rows.append(("Robocode 1.9.3.9 (JVM start included)", run.total_turns or 0, run.wall_seconds,
                          run.cpu_seconds))
-    print(f"SpinBot vs Walls, {args.rounds} rounds, {args.repeats} repeats")
+    from arena import compiled_modules
+
+    build = ", ".join(compiled_modules()) or "none (pure Python: TANKARENA_PURE_PYTHON set, or no compiler)"
+    print(f"SpinBot vs Walls, {args.rounds} rounds, {args.repeats} repeats; compiled modules: {build}")
     print(f"{'engine':<40}{'turns':>9}{'wall s':>8}{'turns/s':>9}{'CPU s':>8}{'turns/CPU s':>12}")
     for name, turns, seconds, cpu in rows:
         print(f"{name:<40}{turns:>9}{seconds:>8.2f}{turns / seconds:>9.0f}{cpu:>8.2f}{turns / cpu:>12.0f}")
