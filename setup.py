@@ -35,12 +35,12 @@ DIRECTIVES = {"language_level": 3, "binding": True, "embedsignature": True}
 MANIFEST = HERE / "arena" / "_build_manifest.json"
 
 
-def _source_digest(path: Path) -> str:
-    """The digest arena/_compiled.py checks at import (loaded by path: the package's imports are not installed yet)."""
+def _source_digests(path: Path) -> dict:
+    """The digests arena/_compiled.py checks at import (loaded by path: the package's imports are not installed)."""
     spec = importlib.util.spec_from_file_location("_tankarena_compiled", HERE / "arena" / "_compiled.py")
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
-    return module._source_digest(path)
+    return module.source_digests(path)
 
 
 class OptionalBuildExt(build_ext):
@@ -73,7 +73,7 @@ def _warn(message: str) -> None:
 def _write_manifest() -> None:
     import json
 
-    digests = {path[:-3].replace("/", "."): _source_digest(HERE / path) for path in COMPILED}
+    digests = {path[:-3].replace("/", "."): _source_digests(HERE / path) for path in COMPILED}
     MANIFEST.write_text(json.dumps(digests, indent=1, sort_keys=True) + "\n")
 
 

@@ -1,10 +1,10 @@
 """Which modules run compiled, and a guard against compiled modules that no longer match their sources.
 
 ``setup.py`` compiles the turn pipeline's modules with Cython when it can and records, in
-``arena/_build_manifest.json``, the SHA-256 of each source it compiled. A compiled module is used only while its
-source still has that digest: after an edit in an editable install, the edited ``.py`` runs (with a warning that
-says how to rebuild) instead of the stale build. ``TANKARENA_PURE_PYTHON=1`` in the environment makes every module
-run from its source, compiled or not, which is how the tests compare the two builds.
+``arena/_build_manifest.json``, the SHA-256 of each source it compiled and of its ``.pxd``. A compiled module is used
+only while its source still has that digest: after an edit in an editable install, the edited ``.py`` runs (with a
+warning that says how to rebuild) instead of the stale build. ``TANKARENA_PURE_PYTHON=1`` in the environment makes
+every module run from its source, compiled or not, which is how the tests compare the two builds.
 """
 
 from __future__ import annotations
@@ -23,7 +23,7 @@ _MANIFEST = Path(os.environ.get("TANKARENA_BUILD_MANIFEST") or Path(__file__).wi
 _FORCE_PURE = os.environ.get("TANKARENA_PURE_PYTHON", "") not in ("", "0")
 
 
-def _manifest() -> dict[str, str]:
+def _manifest() -> dict[str, dict[str, str | None]]:
     try:
         return json.loads(_MANIFEST.read_text())
     except (OSError, ValueError):
@@ -34,17 +34,26 @@ def _is_extension(spec: importlib.machinery.ModuleSpec | None) -> bool:
     return spec is not None and isinstance(spec.loader, importlib.machinery.ExtensionFileLoader)
 
 
-def _source_digest(path: Path) -> str:
-    """SHA-256 of a module's source and its ``.pxd`` if any, as setup.py records it."""
-    digest = hashlib.sha256(path.read_bytes())
-    if path.with_suffix(".pxd").is_file():
-        digest.update(path.with_suffix(".pxd").read_bytes())
-    return digest.hexdigest()
+def _file_digest(path: Path) -> str | None:
+    return hashlib.sha256(path.read_bytes()).hexdigest() if path.is_file() else None
+
+
+def source_digests(source: Path) -> dict[str, str | None]:
+    """SHA-256 of a module's source and of its Cython declarations (``.pxd``, None if it has none)."""
+    return {"py": _file_digest(source), "pxd": _file_digest(source.with_suffix(".pxd"))}
+
+
+def _matches(recorded: dict[str, str | None] | None, source: Path) -> bool:
+    """True if ``source`` is what the build compiled; a ``.pxd`` counts only where it is installed next to it."""
+    if not isinstance(recorded, dict):
+        return False
+    now = source_digests(source)
+    return recorded.get("py") == now["py"] and (now["pxd"] is None or recorded.get("pxd") == now["pxd"])
 
 
 def use_fresh_sources(names: list[str]) -> None:
     """Import each module compiled if its build matches its source, from the source otherwise."""
-    manifest: dict[str, str] | None = None
+    manifest: dict[str, dict[str, str | None]] | None = None
     for name in names:
         if name in sys.modules:
             continue
@@ -58,7 +67,7 @@ def use_fresh_sources(names: list[str]) -> None:
         if not _FORCE_PURE:
             if manifest is None:
                 manifest = _manifest()
-            if manifest.get(name) == _source_digest(source):
+            if _matches(manifest.get(name), source):
                 continue
             warnings.warn(f"{name}: the compiled module is older than {source.name}; running the source instead "
                           f"(rebuild with `pip install -e .` to get the compiled speed back)", stacklevel=2)

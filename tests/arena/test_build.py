@@ -48,10 +48,42 @@ def test_the_compiled_engine_plays_the_same_battle_as_the_sources_turn_for_turn(
 @needs_build
 def test_a_compiled_module_whose_source_changed_is_not_used(tmp_path):
     manifest = json.loads((ROOT / "arena" / "_build_manifest.json").read_text())
-    manifest["arena.battle"] = "0" * 64  # what the manifest would say had battle.py been edited since the build
+    manifest["arena.battle"]["py"] = "0" * 64  # as if battle.py had been edited since the build
     (tmp_path / "manifest.json").write_text(json.dumps(manifest))
     run = _run("import arena, bots, arena._compiled as c; print(c.compiled_modules())",
                TANKARENA_BUILD_MANIFEST=str(tmp_path / "manifest.json"), TANKARENA_PURE_PYTHON="0")
     assert run.returncode == 0, run.stderr
     assert "arena.battle" not in run.stdout and "bots.robot" in run.stdout
     assert "arena.battle: the compiled module is older than battle.py" in run.stderr
+
+
+def test_a_build_is_recognised_with_or_without_its_pxd_installed_beside_it(tmp_path):
+    from arena._compiled import _matches, source_digests
+
+    source = tmp_path / "battle.py"
+    source.write_text("x = 1\n")
+    (tmp_path / "battle.pxd").write_text("cdef int x\n")
+    recorded = source_digests(source)
+    assert _matches(recorded, source)
+    (tmp_path / "battle.pxd").unlink()  # a wheel without the .pxd: the .py alone decides
+    assert _matches(recorded, source)
+    (tmp_path / "battle.pxd").write_text("cdef double x\n")  # declarations edited since the build
+    assert not _matches(recorded, source)
+    (tmp_path / "battle.pxd").unlink()
+    source.write_text("x = 2\n")  # source edited since the build
+    assert not _matches(recorded, source)
+    assert not _matches(None, source) and not _matches("an old manifest's string", source)
+
+
+@pytest.mark.skipif(os.environ.get("TANKARENA_PURE_PYTHON", "") not in ("", "0"), reason="pure Python asked for")
+def test_every_module_that_was_built_is_the_one_that_runs():
+    import importlib.machinery
+
+    import arena
+    import bots  # noqa: F401 - loads bots.robot
+
+    suffixes = tuple(importlib.machinery.EXTENSION_SUFFIXES)
+    built = sorted(f"{path.parent.name}.{path.name.split('.')[0]}" for package in (ROOT / "arena", ROOT / "bots")
+                   for path in package.iterdir() if path.name.endswith(suffixes))
+    stale = [name for name in built if name not in arena.compiled_modules()]
+    assert not stale, f"{stale} were compiled from older sources: rebuild with `pip install -e .`"

@@ -10,7 +10,7 @@ import sys
 import time
 from pathlib import Path
 
-from tournament_helpers import HEALTHY, comparable, small_config
+from tournament_helpers import comparable, small_config, spec
 
 from tournaments import RunOptions, run_tournament
 from tournaments.match import failed_record
@@ -18,11 +18,14 @@ from tournaments.report import SUMMARY_JSON
 from tournaments.schedule import schedule
 from tournaments.store import MATCHES_FILE, ResultStore
 
-ROUNDS = 30  # enough matches that the kill always lands while the tournament runs (the engine is fast)
+ROUNDS = 20
+# a third bot that takes 50 ms per round off the CPU: two thirds of the 60 matches last at least that long, so a
+# kill always lands while the tournament runs (the engine alone plays such a match in a few milliseconds)
+BOTS = ("SpinBot", "Fire", spec("Dawdler"))
 
 
 def _command(out: Path, *extra: str) -> list[str]:
-    return [sys.executable, "-m", "tankarena", "tournament", *HEALTHY,
+    return [sys.executable, "-m", "tankarena", "tournament", *BOTS,
             "--rounds", str(ROUNDS), "--rounds-per-match", "1", "--seed", "7", "--width", "400", "--height",
             "400", "--turn-time-limit", "0", "--workers", "2", "--out", str(out), *extra]
 
@@ -50,7 +53,7 @@ def test_sigkill_then_resume_plays_only_the_missing_matches(tmp_path: Path) -> N
     assert after[:len(before)] == before                                  # nothing lost
     indices = [json.loads(line)["match"] for line in after]
     assert sorted(indices) == list(range(3 * ROUNDS))                     # nothing twice, nothing missing
-    clean = run_tournament(small_config(*HEALTHY, rounds=ROUNDS), tmp_path / "clean",
+    clean = run_tournament(small_config(*BOTS, rounds=ROUNDS), tmp_path / "clean",
                            RunOptions(backend="serial"))
     assert comparable(json.loads((out / SUMMARY_JSON).read_text())) == comparable(clean.to_dict())
 

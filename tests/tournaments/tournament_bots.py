@@ -49,3 +49,15 @@ class Stuck(Robot):
     def run(self) -> None:
         self.ahead(10)
         sum(range(10**15))
+
+
+class Dawdler(Robot):
+    """Sits still after thinking for 50 ms at the start of each round (off the CPU), so that a tournament of
+    short rounds still takes long enough to be interrupted while it runs, whatever the machine's speed."""
+
+    def run(self) -> None:
+        import time
+
+        time.sleep(0.05)
+        while True:
+            self.do_nothing()
