@@ -61,14 +61,17 @@ def test_sigkill_then_resume_plays_only_the_missing_matches(tmp_path: Path) -> N
 def test_ctrl_c_keeps_every_finished_match_and_says_how_to_resume(tmp_path: Path) -> None:
     out = tmp_path / "interrupted"
     matches = out / MATCHES_FILE
+    # Ctrl-C as a terminal sends it; SIGINT restored to its default first, since a shell starts background jobs
+    # (a CI runner's, say) with it ignored, and an ignored SIGINT stays ignored in every child
     running = subprocess.Popen(_command(out), stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True,
-                               start_new_session=True)
+                               start_new_session=True,
+                               preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     deadline = time.monotonic() + 60
     while time.monotonic() < deadline and (not matches.exists() or len(_complete_lines(matches)) < 2):
         time.sleep(0.01)
     os.killpg(running.pid, signal.SIGINT)                                # Ctrl-C reaches the whole group
     _, errors = running.communicate(timeout=60)
-    assert running.returncode == 130
+    assert running.returncode == 130, errors
     assert f"tankarena tournament --resume --out {out}" in errors
     assert "Traceback" not in errors
     assert matches.read_bytes().endswith(b"\n")
