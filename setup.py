@@ -30,6 +30,10 @@ COMPILED = {
     "arena/watchdog.py": {},
     "arena/battle.py": {},
     "bots/robot.py": {"annotation_typing": False},
+    # the RL environments' per-step code: compiled as it is (it takes whatever actions agents send)
+    "arena/envs/core.py": {"annotation_typing": False},
+    "arena/envs/observation.py": {"annotation_typing": False},
+    "arena/envs/pettingzoo_env.py": {"annotation_typing": False},
 }
 DIRECTIVES = {"language_level": 3, "binding": True, "embedsignature": True}
 MANIFEST = HERE / "arena" / "_build_manifest.json"

@@ -13,6 +13,12 @@ import threading
 import time
 from types import FrameType
 
+try:  # the C function: signal.signal wraps it in enum conversions that cost more than the call itself, and an
+    # environment stepping a battle by hand arms and disarms the watchdog on every step
+    from _signal import signal as _set_handler
+except ImportError:  # not CPython
+    _set_handler = signal.signal
+
 
 class BotTimeout(BaseException):  # noqa: N818 - a BaseException so bot code's ``except Exception`` cannot eat it
     """Raised inside bot code that has run longer than the watchdog allows in one turn."""
@@ -35,7 +41,7 @@ class Watchdog:
             return self
         usable = hasattr(signal, "setitimer") and threading.current_thread() is threading.main_thread()
         if usable and signal.getitimer(signal.ITIMER_REAL) == (0.0, 0.0):
-            self._previous = signal.signal(signal.SIGALRM, self._on_alarm)
+            self._previous = _set_handler(signal.SIGALRM, self._on_alarm)
             signal.setitimer(signal.ITIMER_REAL, self.period, self.period)
             self._active = True
         return self
@@ -44,7 +50,7 @@ class Watchdog:
         self._depth -= 1
         if self._depth == 0 and self._active:
             signal.setitimer(signal.ITIMER_REAL, 0.0, 0.0)
-            signal.signal(signal.SIGALRM, self._previous)  # type: ignore[arg-type]
+            _set_handler(signal.SIGALRM, self._previous)  # type: ignore[arg-type]
             self._active = False
 
     def start(self) -> float:

@@ -9,6 +9,10 @@ Importing this package registers ``tankarena/Duel-v0`` with Gymnasium. The macro
 mode lives in :mod:`arena.envs.macro` (pure functions, shared with the learners in ``brains/``).
 """
 
+from arena import _compiled
+
+_compiled.use_fresh_sources(["arena.envs.observation", "arena.envs.core", "arena.envs.pettingzoo_env"])
+
 from arena.envs.core import ArenaConfig, ArenaCore, LearnerController
 from arena.envs.gym_env import ENV_ID, DuelEnv, register
 from arena.envs.macro import Action, FireRule

@@ -30,6 +30,24 @@ print(json.dumps({"compiled": c.compiled_modules(), "results": results.to_dict()
 """
 
 
+# a short rollout of the parallel environment with random actions: every observation and reward, digested
+_ROLLOUT = """
+import hashlib, json, numpy as np, arena._compiled as c
+from arena.envs import parallel_env
+env = parallel_env(opponents=["SpinBot"], max_cycles=300)
+rng = np.random.default_rng(3)
+digest = hashlib.sha256()
+observations, _ = env.reset(seed=5)
+for _ in range(600):
+    if not env.agents:
+        observations, _ = env.reset()
+    actions = {a: rng.uniform(-1, 1, env.action_space(a).shape).astype(np.float32) for a in env.agents}
+    observations, rewards, *_ = env.step(actions)
+    digest.update(repr([(observations[a].tobytes(), rewards[a]) for a in sorted(observations)]).encode())
+print(json.dumps({"compiled": c.compiled_modules(), "steps": digest.hexdigest()}))
+"""
+
+
 def _run(code: str, **env: str) -> subprocess.CompletedProcess:
     return subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=ROOT,
                           env={**os.environ, **env}, timeout=120)
@@ -43,6 +61,14 @@ def test_the_compiled_engine_plays_the_same_battle_as_the_sources_turn_for_turn(
     assert source["compiled"] == []
     assert compiled["turns"] == source["turns"]
     assert compiled["results"] == source["results"]
+
+
+@needs_build
+def test_the_compiled_environment_gives_the_same_observations_and_rewards_as_the_sources():
+    compiled = json.loads(_run(_ROLLOUT, TANKARENA_PURE_PYTHON="0").stdout)
+    source = json.loads(_run(_ROLLOUT, TANKARENA_PURE_PYTHON="1").stdout)
+    assert "arena.envs.core" in compiled["compiled"] and source["compiled"] == []
+    assert compiled["steps"] == source["steps"]
 
 
 @needs_build
@@ -80,10 +106,12 @@ def test_every_module_that_was_built_is_the_one_that_runs():
     import importlib.machinery
 
     import arena
+    import arena.envs  # noqa: F401 - loads the environments' modules
     import bots  # noqa: F401 - loads bots.robot
 
     suffixes = tuple(importlib.machinery.EXTENSION_SUFFIXES)
-    built = sorted(f"{path.parent.name}.{path.name.split('.')[0]}" for package in (ROOT / "arena", ROOT / "bots")
-                   for path in package.iterdir() if path.name.endswith(suffixes))
+    built = sorted(".".join(path.relative_to(ROOT).with_name(path.name.split(".")[0]).parts)
+                   for package in (ROOT / "arena", ROOT / "bots") for path in package.rglob("*")
+                   if path.name.endswith(suffixes))
     stale = [name for name in built if name not in arena.compiled_modules()]
     assert not stale, f"{stale} were compiled from older sources: rebuild with `pip install -e .`"
