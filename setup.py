@@ -2,7 +2,7 @@
 
 Everything else about the package is in pyproject.toml. The modules listed in ``COMPILED`` are plain Python; when
 Cython and a C compiler are available, they are also compiled to extension modules that Python imports in place
-of the sources (about 2x the turns per second). When they are not, or when ``TANKARENA_PURE_PYTHON=1`` is set at
+of the sources (3 to 4 times the turns per second). When they are not, or when ``TANKARENA_PURE_PYTHON=1`` is set at
 build time, the package installs as pure Python and works the same, only slower.
 
 At import, ``arena._compiled`` checks each compiled module against the source it was built from and falls back to
@@ -48,7 +48,7 @@ def _source_digests(path: Path) -> dict:
 
 
 class OptionalBuildExt(build_ext):
-    """build_ext that warns and installs pure Python when compiling fails, and records what it compiled."""
+    """build_ext that warns and leaves a module pure Python when compiling it fails."""
 
     def finalize_options(self) -> None:
         super().finalize_options()

@@ -69,8 +69,8 @@ def use_fresh_sources(names: list[str]) -> None:
                 manifest = _manifest()
             if _matches(manifest.get(name), source):
                 continue
-            warnings.warn(f"{name}: the compiled module is older than {source.name}; running the source instead "
-                          f"(rebuild with `pip install -e .` to get the compiled speed back)", stacklevel=2)
+            warnings.warn(f"{name}: the compiled module was built from another {source.name}; running the source "
+                          f"instead (rebuild with `pip install -e .` to get the compiled speed back)", stacklevel=2)
         source_spec = importlib.util.spec_from_file_location(name, source)
         assert source_spec is not None and source_spec.loader is not None
         module = importlib.util.module_from_spec(source_spec)

@@ -80,7 +80,7 @@ def test_a_compiled_module_whose_source_changed_is_not_used(tmp_path):
                TANKARENA_BUILD_MANIFEST=str(tmp_path / "manifest.json"), TANKARENA_PURE_PYTHON="0")
     assert run.returncode == 0, run.stderr
     assert "arena.battle" not in run.stdout and "bots.robot" in run.stdout
-    assert "arena.battle: the compiled module is older than battle.py" in run.stderr
+    assert "arena.battle: the compiled module was built from another battle.py" in run.stderr
 
 
 def test_a_build_is_recognised_with_or_without_its_pxd_installed_beside_it(tmp_path):
