@@ -24,7 +24,7 @@ HERE = Path(__file__).resolve().parent
 # The bot API's annotations say what bots may pass; they stay Python objects there rather than C types.
 COMPILED = {
     "arena/rules.py": {},
-    "arena/geometry.py": {},
+    "arena/geometry.py": {"annotation_typing": False},  # geometry.pxd types what needs it
     "arena/controller.py": {},
     "arena/scoring.py": {},
     "arena/watchdog.py": {},

@@ -5,6 +5,7 @@
 cimport cython
 
 from arena cimport geometry, rules
+from arena.geometry cimport ArenaSpace
 from arena.controller cimport Commands
 from arena.watchdog cimport Watchdog
 
@@ -32,7 +33,7 @@ cdef class _BulletPeer:
     cdef sync(self)
 
 cdef class Battle:
-    cdef public object settings, seed, rng, positions, data_dir, robots, space, obstacles, bullets
+    cdef public object settings, seed, rng, positions, data_dir, robots, obstacles, bullets
     cdef public object results, round_results, faults
     cdef public int round_num, time, end_timer, inactive_turn_count
     cdef public long long total_turns  # a training run can pass 2**31 turns
@@ -41,10 +42,12 @@ cdef class Battle:
     cdef public object _dead_this_turn, _uniforms, _observers
     cdef public Watchdog _watchdog
     cdef public bint _halting
-    cdef public int _uniform_pos, _bullet_ids
+    cdef public int _uniform_pos, _bullet_ids, _num_rounds
+    cdef public double _width, _height, _gun_cooling_rate
+    cdef public ArenaSpace space
 
     cdef double _uniform(self) except? -1
-    @cython.locals(out=list, n=Py_ssize_t, i=Py_ssize_t, j=Py_ssize_t, pos=Py_ssize_t, uniforms=list)
+    @cython.locals(out=list, n=Py_ssize_t, i=Py_ssize_t, j=Py_ssize_t, pos=Py_ssize_t, uniforms=list, u=double)
     cdef list _shuffled(self, list items)
     cdef _place(self, _RobotPeer robot)
     cdef bint _valid_spot(self, _RobotPeer robot) except -1

@@ -258,6 +258,10 @@ class Battle:
         if not controllers:
             raise ValueError("a battle needs at least one robot")
         self.settings = settings
+        # the settings the turn pipeline reads every turn, held as fields (C fields in the compiled build)
+        self._width, self._height = float(settings.width), float(settings.height)
+        self._gun_cooling_rate = settings.gun_cooling_rate
+        self._num_rounds = settings.num_rounds
         self.seed = seed
         self.rng = np.random.default_rng(seed)
         self.positions = list(positions) if positions else []
@@ -406,7 +410,8 @@ class Battle:
             self._uniform_pos = 0
         uniforms, pos = self._uniforms, self._uniform_pos
         for i in range(n - 1, 0, -1):
-            j = int(uniforms[pos] * (i + 1))
+            u = uniforms[pos]
+            j = int(u * (i + 1))
             pos += 1
             out[i], out[j] = out[j], out[i]
         self._uniform_pos = pos
@@ -513,7 +518,7 @@ class Battle:
         """Step 3: move every bullet one step and test it against walls, robots and bullets."""
         if not self.bullets:
             return
-        width, height = self.settings.width, self.settings.height
+        width, height = self._width, self._height
         radius = _BULLET_RADIUS
         bullet: _BulletPeer
         for bullet in self._shuffled(self.bullets):
@@ -614,7 +619,7 @@ class Battle:
             return
         commands = robot.commands
         robot.state = "active"
-        robot.gun_heat = max(0.0, robot.gun_heat - self.settings.gun_cooling_rate)
+        robot.gun_heat = max(0.0, robot.gun_heat - self._gun_cooling_rate)
         robot.last_heading, robot.last_gun_heading, robot.last_radar_heading = (
             robot.heading, robot.gun_heading, robot.radar_heading)
         last_x, last_y = robot.x, robot.y
@@ -697,7 +702,7 @@ class Battle:
 
     def _check_wall_collision(self, robot: _RobotPeer, commands: Commands) -> None:
         """Robocode's wall test (``RobotPeer.checkWallCollision``): every violated wall, the last one's bearing."""
-        width, height = self.settings.width, self.settings.height
+        width, height = self._width, self._height
         x, y, heading = robot.x, robot.y, robot.heading
         if _HALF <= x <= width - _HALF and _HALF <= y <= height - _HALF:
             return
@@ -1012,7 +1017,7 @@ class Battle:
         return _new_tuple(RobotStatus, (
             robot.energy, robot.x, robot.y, robot.heading, robot.gun_heading, robot.radar_heading, robot.velocity,
             c.body_turn_remaining, c.gun_turn_remaining, c.radar_turn_remaining, c.distance_remaining, robot.gun_heat,
-            others, 0, self.round_num, self.settings.num_rounds, self.time))
+            others, 0, self.round_num, self._num_rounds, self.time))
 
     def _notify(self) -> None:
         if self._observers:

@@ -1,5 +1,7 @@
 # Cython declarations for the compiled build of controller.py (setup.py); the .py stays the only source.
 
+cdef double _MAX_TURN_RATE, _MAX_VELOCITY
+
 cdef class Commands:
     cdef public double distance_remaining, body_turn_remaining, gun_turn_remaining, radar_turn_remaining
     cdef public double max_velocity, max_turn_rate

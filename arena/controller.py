@@ -17,6 +17,8 @@ from arena import rules
 from arena.events import Event, RobotStatus
 
 Color = tuple[int, int, int]
+_MAX_TURN_RATE = rules.MAX_TURN_RATE
+_MAX_VELOCITY = rules.MAX_VELOCITY
 
 
 class RobotKind(enum.Enum):
@@ -90,12 +92,12 @@ class Commands:
     def validate(self) -> None:
         """Clamp or ignore out-of-range or NaN values as Robocode's ``validateCommands`` does."""
         rate = self.max_turn_rate
-        if not 0.0 <= rate <= rules.MAX_TURN_RATE:
-            self.max_turn_rate = rules.MAX_TURN_RATE if rate != rate else min(abs(rate), rules.MAX_TURN_RATE)
+        if not 0.0 <= rate <= _MAX_TURN_RATE:
+            self.max_turn_rate = _MAX_TURN_RATE if rate != rate else min(abs(rate), _MAX_TURN_RATE)
         velocity = self.max_velocity
-        if not 0.0 <= velocity <= rules.MAX_VELOCITY:
-            self.max_velocity = rules.MAX_VELOCITY if velocity != velocity else min(abs(velocity),
-                                                                                      rules.MAX_VELOCITY)
+        if not 0.0 <= velocity <= _MAX_VELOCITY:
+            self.max_velocity = _MAX_VELOCITY if velocity != velocity else min(abs(velocity),
+                                                                                      _MAX_VELOCITY)
         if self.distance_remaining != self.distance_remaining:
             self.distance_remaining = 0.0
         if self.body_turn_remaining != self.body_turn_remaining:

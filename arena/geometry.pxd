@@ -5,6 +5,13 @@ from arena cimport rules
 
 cdef double _HALF_DIAGONAL, _SIZE, _HALF, _TWO_PI
 
+cdef class ArenaSpace:
+    cdef public double width, height
+    cdef public object space, walls, tank_bodies, tank_shapes, obstacles
+    cdef public dict _pending
+
+    cpdef move_tank(self, Py_ssize_t index, double x, double y)
+
 cpdef bint boxes_overlap(double x0, double y0, double x1, double y1)
 cpdef bint segment_box_bounds_overlap(double x0, double y0, double x1, double y1, double cx, double cy)
 cpdef bint segment_intersects_box(double x0, double y0, double x1, double y1,
