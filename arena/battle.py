@@ -578,7 +578,7 @@ class Battle:
         self._update_energy(owner, rules.bullet_hit_bonus(bullet.power))
         bullet.sync()
         self._add_event(victim, HitByBulletEvent(
-            time=self.time, bearing_radians=rules.normal_relative_angle(bullet.heading + _PI - victim.heading),
+            time=self.time, bearing_radians=rules.normal_relative_angle_float(bullet.heading + _PI - victim.heading),
             bullet=bullet.bullet))
         self._add_event(owner, BulletHitEvent(time=self.time, name=self._name_for(owner, victim),
                                               energy=victim.energy, bullet=bullet.bullet))
@@ -645,7 +645,7 @@ class Battle:
         remaining = commands.body_turn_remaining
         if remaining == 0:
             return
-        step = rules.turn_step(remaining, min(commands.max_turn_rate, rules.turn_rate(robot.velocity)))
+        step = rules.turn_step_float(remaining, min(commands.max_turn_rate, rules.turn_rate(robot.velocity)))
         robot.heading += step
         robot.gun_heading += step
         robot.radar_heading += step
@@ -655,41 +655,41 @@ class Battle:
             commands.radar_turn_remaining -= step
         commands.body_turn_remaining = 0.0 if step == remaining else remaining - step
         if commands.body_turn_remaining == 0:
-            robot.heading = rules.normal_near_absolute_angle(robot.heading)
+            robot.heading = rules.normal_near_absolute_angle_float(robot.heading)
         else:
-            robot.heading = rules.normal_absolute_angle(robot.heading)
+            robot.heading = rules.normal_absolute_angle_float(robot.heading)
 
     def _update_gun_heading(self, robot: _RobotPeer, commands: Commands) -> None:
         remaining = commands.gun_turn_remaining
         if remaining != 0:
-            step = rules.turn_step(remaining, _GUN_TURN_RATE)
+            step = rules.turn_step_float(remaining, _GUN_TURN_RATE)
             robot.gun_heading += step
             robot.radar_heading += step
             if commands.adjust_radar_for_gun_turn:
                 commands.radar_turn_remaining -= step
             commands.gun_turn_remaining = 0.0 if step == remaining else remaining - step
-        robot.gun_heading = rules.normal_absolute_angle(robot.gun_heading)
+        robot.gun_heading = rules.normal_absolute_angle_float(robot.gun_heading)
 
     def _update_radar_heading(self, robot: _RobotPeer, commands: Commands) -> None:
         remaining = commands.radar_turn_remaining
         if remaining != 0:
-            step = rules.turn_step(remaining, _RADAR_TURN_RATE)
+            step = rules.turn_step_float(remaining, _RADAR_TURN_RATE)
             robot.radar_heading += step
             commands.radar_turn_remaining = 0.0 if step == remaining else remaining - step
-        robot.radar_heading = rules.normal_absolute_angle(robot.radar_heading)
+        robot.radar_heading = rules.normal_absolute_angle_float(robot.radar_heading)
 
     def _update_movement(self, robot: _RobotPeer, commands: Commands) -> None:
         distance = commands.distance_remaining
         if distance == 0 and robot.velocity == 0:  # standing still: Robocode's update changes nothing else
             robot.is_overdriving = False
             return
-        velocity = rules.new_velocity(robot.velocity, distance, commands.max_velocity)
+        velocity = rules.new_velocity_float(robot.velocity, distance, commands.max_velocity)
         robot.velocity = velocity
         if abs(velocity) < _NEAR_DELTA and robot.is_overdriving:
             distance = 0.0
             robot.is_overdriving = False
         if distance * velocity >= 0 or isnan(distance * velocity):
-            robot.is_overdriving = rules.stopping_distance(velocity) > abs(distance)
+            robot.is_overdriving = rules.stopping_distance_float(velocity) > abs(distance)
         commands.distance_remaining = distance - velocity
         if velocity != 0:
             robot.x += velocity * sin(robot.heading)
@@ -744,7 +744,7 @@ class Battle:
             return
         point = shape.point_query((robot.x, robot.y)).point
         bearing = atan2(point[0] - robot.x, point[1] - robot.y) - robot.heading
-        self._add_event(robot, HitWallEvent(time=self.time, bearing_radians=rules.normal_relative_angle(bearing)))
+        self._add_event(robot, HitWallEvent(time=self.time, bearing_radians=rules.normal_relative_angle_float(bearing)))
         if robot.kind.takes_wall_damage:
             self._set_energy(robot, robot.energy - rules.wall_hit_damage(robot.velocity), reset_inactivity=False)
         robot.x, robot.y = last_x, last_y
@@ -761,7 +761,7 @@ class Battle:
                                                                                other.box_x, other.box_y):
                 continue
             angle = atan2(other.x - robot.x, other.y - robot.y)
-            bearing = rules.normal_relative_angle(angle - robot.heading)
+            bearing = rules.normal_relative_angle_float(angle - robot.heading)
             velocity = robot.velocity
             if not ((velocity > 0 and -_HALF_PI < bearing < _HALF_PI)
                     or (velocity < 0 and (bearing < -_HALF_PI or bearing > _HALF_PI))):
@@ -781,7 +781,7 @@ class Battle:
                                                  bearing_radians=bearing, energy=other.energy, is_my_fault=True))
             self._add_event(other, HitRobotEvent(
                 time=self.time, name=self._name_for(other, robot),
-                bearing_radians=rules.normal_relative_angle(_PI + angle - other.heading), energy=robot.energy,
+                bearing_radians=rules.normal_relative_angle_float(_PI + angle - other.heading), energy=robot.energy,
                 is_my_fault=False))
         if robot.in_collision:
             robot.state = "hit_robot"
@@ -829,7 +829,7 @@ class Battle:
                 dx, dy = other.x - robot.x, other.y - robot.y
                 self._add_event(robot, ScannedRobotEvent(
                     time=self.time, name=self._name_for(robot, other), energy=other.energy,
-                    bearing_radians=rules.normal_relative_angle(atan2(dx, dy) - robot.heading),
+                    bearing_radians=rules.normal_relative_angle_float(atan2(dx, dy) - robot.heading),
                     distance=hypot(dx, dy), heading_radians=other.heading, velocity=other.velocity))
 
     def _handle_dead_robots(self) -> None:

@@ -200,8 +200,8 @@ def segments_intersect(ax0: float, ay0: float, ax1: float, ay1: float,
 def _angle_in_sweep(angle: float, start: float, sweep: float) -> bool:
     """True if heading ``angle`` lies in the sweep from ``start`` by the signed ``sweep``."""
     if sweep >= 0.0:
-        return rules.normal_absolute_angle(angle - start) <= sweep
-    return rules.normal_absolute_angle(start - angle) <= -sweep
+        return rules.normal_absolute_angle_float(angle - start) <= sweep
+    return rules.normal_absolute_angle_float(start - angle) <= -sweep
 
 
 def sector_intersects_box(cx: float, cy: float, radius: float, start: float, sweep: float,
@@ -225,7 +225,7 @@ def sector_intersects_box(cx: float, cy: float, radius: float, start: float, swe
         spread = asin(_HALF_DIAGONAL / distance)
         lo = (sweep if sweep < 0.0 else 0.0) - spread
         hi = (sweep if sweep > 0.0 else 0.0) + spread
-        offset = rules.normal_relative_angle(bearing - start)
+        offset = rules.normal_relative_angle_float(bearing - start)
         if not (lo <= offset <= hi or lo <= offset + _TWO_PI <= hi or lo <= offset - _TWO_PI <= hi):
             return False  # the box lies wholly outside the swept angle
     if sweep != 0.0 and distance <= radius and _angle_in_sweep(bearing, start, sweep):

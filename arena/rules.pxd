@@ -17,3 +17,11 @@ cpdef stopping_distance(velocity)
 cpdef normal_absolute_angle(angle)
 cpdef normal_relative_angle(angle)
 cpdef normal_near_absolute_angle(angle)
+
+# the float-only paths the engine calls every turn
+cpdef double turn_step_float(double remaining, double rate)
+cpdef double new_velocity_float(double velocity, double distance, double max_velocity)
+cpdef double stopping_distance_float(double velocity)
+cpdef double normal_absolute_angle_float(double angle)
+cpdef double normal_relative_angle_float(double angle)
+cpdef double normal_near_absolute_angle_float(double angle)

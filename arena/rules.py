@@ -113,6 +113,11 @@ def turn_step(remaining: Number, rate: Number) -> Number:
     """The part of a signed remaining turn done in one turn at ``rate``: all of it if it is smaller."""
     if isinstance(remaining, _ndarray) or isinstance(rate, _ndarray):
         return np.where(np.abs(remaining) < rate, remaining, np.copysign(rate, remaining))
+    return turn_step_float(remaining, rate)
+
+
+def turn_step_float(remaining: float, rate: float) -> float:
+    """:func:`turn_step` on floats only (the engine's per-turn path: a C function in the compiled build)."""
     if -rate < remaining < rate:
         return remaining
     return rate if remaining > 0 else -rate
@@ -180,8 +185,13 @@ def new_velocity(velocity: Number, distance: Number, max_velocity: Number = MAX_
     """Velocity after one turn of driving toward a signed remaining distance (Robocode 1.9 movement rules)."""
     if isinstance(velocity, _ndarray) or isinstance(distance, _ndarray) or isinstance(max_velocity, _ndarray):
         return _new_velocity_array(velocity, distance, max_velocity)
+    return new_velocity_float(velocity, distance, max_velocity)
+
+
+def new_velocity_float(velocity: float, distance: float, max_velocity: float) -> float:
+    """:func:`new_velocity` on floats only (the engine's per-turn path: a C function in the compiled build)."""
     if distance < 0:
-        return -new_velocity(-velocity, -distance, max_velocity)
+        return -new_velocity_float(-velocity, -distance, max_velocity)
     # max_velocity_for_distance(d) >= 8 from d = 20 on, and the cap is at most 8
     goal = max_velocity if distance >= 20.0 else min(max_velocity_for_distance(distance), max_velocity)
     if velocity >= 0:
@@ -209,6 +219,11 @@ def stopping_distance(velocity: Number) -> Number:
             speed = np.where(speed > DECELERATION, speed - DECELERATION, 0.0)
             covered += speed
         return covered
+    return stopping_distance_float(velocity)
+
+
+def stopping_distance_float(velocity: float) -> float:
+    """:func:`stopping_distance` of one float (the engine's per-turn path: a C function in the compiled build)."""
     distance = 0.0
     speed = abs(velocity)
     while speed > 0:
@@ -224,6 +239,11 @@ def normal_absolute_angle(angle: Number) -> Number:
     if isinstance(angle, _ndarray):
         angle = np.fmod(angle, _TWO_PI)
         return np.where(angle >= 0, angle, angle + _TWO_PI)
+    return normal_absolute_angle_float(angle)
+
+
+def normal_absolute_angle_float(angle: float) -> float:
+    """:func:`normal_absolute_angle` of one float (the engine's per-turn path: a C function when compiled)."""
     angle = _fmod(angle, _TWO_PI)
     return angle if angle >= 0 else angle + _TWO_PI
 
@@ -234,6 +254,11 @@ def normal_relative_angle(angle: Number) -> Number:
         angle = np.fmod(angle, _TWO_PI)
         return np.where(angle >= 0, np.where(angle < _PI, angle, angle - _TWO_PI),
                         np.where(angle >= -_PI, angle, angle + _TWO_PI))
+    return normal_relative_angle_float(angle)
+
+
+def normal_relative_angle_float(angle: float) -> float:
+    """:func:`normal_relative_angle` of one float (the engine's per-turn path: a C function when compiled)."""
     angle = _fmod(angle, _TWO_PI)
     if angle >= 0:
         return angle if angle < _PI else angle - _TWO_PI
@@ -263,13 +288,18 @@ def normal_relative_angle_degrees(angle: Number) -> Number:
 
 def normal_near_absolute_angle(angle: Number) -> Number:
     """Angle normalised to [0, 2pi) and snapped to 0, pi/2, pi or 3pi/2 when within 1e-5 of one of them."""
+    if not isinstance(angle, _ndarray):
+        return normal_near_absolute_angle_float(angle)
     angle = normal_absolute_angle(angle)
-    if isinstance(angle, _ndarray):
-        snapped = angle.copy()
-        for target, value in ((0.0, 0.0), (_PI / 2, _PI / 2), (_PI, _PI),
-                              (3 * _PI / 2, 3 * _PI / 2), (2 * _PI, 0.0)):
-            snapped = np.where(np.abs(angle - target) < NEAR_DELTA, value, snapped)
-        return snapped
+    snapped = angle.copy()
+    for target, value in ((0.0, 0.0), (_PI / 2, _PI / 2), (_PI, _PI), (3 * _PI / 2, 3 * _PI / 2), (2 * _PI, 0.0)):
+        snapped = np.where(np.abs(angle - target) < NEAR_DELTA, value, snapped)
+    return snapped
+
+
+def normal_near_absolute_angle_float(angle: float) -> float:
+    """:func:`normal_near_absolute_angle` of one float (the engine's per-turn path: a C function when compiled)."""
+    angle = normal_absolute_angle_float(angle)
     if is_near(angle, 0.0):
         return 0.0
     for target in (_PI / 2, _PI, 3 * _PI / 2, 2 * _PI):
