@@ -165,7 +165,15 @@ def segment_intersects_box(x0: float, y0: float, x1: float, y1: float,
     """True if the segment touches the closed box (Liang-Barsky clipping; a segment inside counts)."""
     t0, t1 = 0.0, 1.0
     dx, dy = x1 - x0, y1 - y0
-    for p, q in ((-dx, x0 - left), (dx, right - x0), (-dy, y0 - bottom), (dy, top - y0)):
+    for edge in range(4):  # left, right, bottom, top: p is the direction across the edge, q the distance to it
+        if edge == 0:
+            p, q = -dx, x0 - left
+        elif edge == 1:
+            p, q = dx, right - x0
+        elif edge == 2:
+            p, q = -dy, y0 - bottom
+        else:
+            p, q = dy, top - y0
         if p == 0.0:
             if q < 0.0:
                 return False
@@ -239,7 +247,9 @@ def sector_intersects_box(cx: float, cy: float, radius: float, start: float, swe
     end_x, end_y = cx + radius * sin(start + sweep), cy + radius * cos(start + sweep)
     if segment_intersects_box(cx, cy, end_x, end_y, left, bottom, right, top):
         return True
-    for px, py in ((left, bottom), (left, top), (right, bottom), (right, top)):
+    for corner in range(4):  # left-bottom, left-top, right-bottom, right-top
+        px = left if corner < 2 else right
+        py = bottom if corner % 2 == 0 else top
         ddx, ddy = px - cx, py - cy
         if hypot(ddx, ddy) <= radius and _angle_in_sweep(atan2(ddx, ddy), start, sweep):
             return True
