@@ -1,7 +1,11 @@
 # Cython declarations for the compiled build of robot.py (setup.py); the .py stays the only source.
 # The API's internal state lives in C fields; bots subclassing Robot are ordinary Python classes (with a __dict__).
 
+cimport cython
+
 from arena.controller cimport Commands
+
+cdef class BotController
 
 cdef class _EventManager:
     cdef public object robot, queue, custom_events, top_event, interruptible, priorities, handlers
@@ -17,6 +21,9 @@ cdef class Robot:
     cdef public _EventManager _events
     cdef public double _fired_energy, _fired_heat
     cdef public bint _stopped, _testing_condition
+
+    @cython.locals(controller=BotController)
+    cpdef execute_turn(self)
 
 cdef class AdvancedRobot(Robot):
     pass

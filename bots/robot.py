@@ -34,6 +34,8 @@ from arena.events import (
 from arena.watchdog import BotTimeout
 
 _NO_PRIORITY = -(2**31)
+_MAX_EVENT_AGE = rules.MAX_EVENT_AGE
+_getcurrent = greenlet.getcurrent
 
 
 class _RobotStopped(BaseException):  # noqa: N818 - control flow, like Robocode's DeathException
@@ -162,14 +164,15 @@ class _EventManager:
         self.process_events(status.time)
 
     def process_events(self, time: int) -> None:
-        too_old = time - rules.MAX_EVENT_AGE  # Robocode drops events from this turn and before (EventQueue.clear)
+        too_old = time - _MAX_EVENT_AGE  # Robocode drops events from this turn and before (EventQueue.clear)
         queue = self.queue
         # the queue was sorted oldest first by the last call and only newer events were added since
         if queue and queue[0].time <= too_old:
             queue[:] = [e for e in queue if e.time > too_old or e.CRITICAL]
-        for condition in list(self.custom_events):
-            if self.robot._test_condition(condition):
-                queue.append(CustomEvent(time=time, condition=condition))
+        if self.custom_events:
+            for condition in list(self.custom_events):
+                if self.robot._test_condition(condition):
+                    queue.append(CustomEvent(time=time, condition=condition))
         if len(queue) > 1:
             queue.sort(key=self._sort_key)
         while queue:
@@ -939,7 +942,9 @@ class BotController:
         g = self._greenlet
         if g is None or g.dead:
             return
-        self.engine = g.parent = greenlet.getcurrent()
+        engine = _getcurrent()
+        if engine is not self.engine:  # the engine runs in another greenlet than last turn: the bot returns there
+            self.engine = g.parent = engine
         g.switch(status, events)
 
     def round_over(self, events: Sequence[Event]) -> None:
