@@ -10,6 +10,7 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
+from math import atan2, cos, hypot, sin
 
 import numpy as np
 
@@ -17,6 +18,9 @@ from arena import rules
 from arena.envs.macro import EnemyTrack, track_enemy
 from arena.events import Event, RobotDeathEvent, RobotStatus, ScannedRobotEvent
 
+_MAX_VELOCITY = rules.MAX_VELOCITY
+_INITIAL_GUN_HEAT = rules.INITIAL_GUN_HEAT
+_FLOAT32 = np.dtype(np.float32)
 ENERGY_SCALE = 100.0
 """Energy is divided by this (the start energy) and capped at 2."""
 STALE_TURNS = 100
@@ -113,21 +117,28 @@ class RadarMemory:
 def observation_vector(status: RobotStatus, memory: RadarMemory, width: float, height: float,
                        alive: bool) -> np.ndarray:
     """The observation of one tank (see :data:`OWN_FEATURES`, :data:`OPPONENT_FEATURES`)."""
-    sin, cos = math.sin, math.cos
     x, y, heading, time = status.x, status.y, status.heading_radians, status.time
     gun, radar = status.gun_heading_radians, status.radar_heading_radians
     values = [x / width, y / height, sin(heading), cos(heading), sin(gun), cos(gun), sin(radar), cos(radar),
-              status.velocity / rules.MAX_VELOCITY, min(status.energy / ENERGY_SCALE, 2.0) if alive else 0.0,
-              min(status.gun_heat / rules.INITIAL_GUN_HEAT, 1.0)]
-    diagonal = math.hypot(width, height)
-    for track, opponent_alive in zip(memory.tracks, memory.alive, strict=True):
+              status.velocity / _MAX_VELOCITY, min(status.energy / ENERGY_SCALE, 2.0) if alive else 0.0,
+              min(status.gun_heat / _INITIAL_GUN_HEAT, 1.0)]
+    diagonal = hypot(width, height)
+    tracks, tracks_alive = memory.tracks, memory.alive
+    for k in range(len(tracks)):
+        track, opponent_alive = tracks[k], tracks_alive[k]
         if track is None:
             values += (1.0 if opponent_alive else 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0)
             continue
         dx, dy = track.x - x, track.y - y
-        bearing = math.atan2(dx, dy) - heading
+        bearing = atan2(dx, dy) - heading
         values += (1.0 if opponent_alive else 0.0, sin(bearing), cos(bearing),
-                   min(math.hypot(dx, dy) / diagonal, 1.0), sin(track.heading), cos(track.heading),
-                   track.velocity / rules.MAX_VELOCITY, min(track.energy / ENERGY_SCALE, 2.0),
+                   min(hypot(dx, dy) / diagonal, 1.0), sin(track.heading), cos(track.heading),
+                   track.velocity / _MAX_VELOCITY, min(track.energy / ENERGY_SCALE, 2.0),
                    min((time - track.time) / STALE_TURNS, 1.0))
-    return np.array(values, dtype=np.float32)
+    # element by element into a float32 array: a C loop in the compiled build (observation.pxd), twice as fast
+    # as np.array(values, np.float32) there
+    out = np.empty(len(values), _FLOAT32)
+    view = out
+    for i in range(len(values)):
+        view[i] = values[i]
+    return out
