@@ -34,6 +34,11 @@ ObservationMode = Literal["vector", "study"]
 CONTINUOUS_ACTIONS = ("velocity", "body_turn", "gun_turn", "radar_turn", "fire")
 """The entries of a continuous action, each in [-1, 1]."""
 _STILL = (0.0, 0.0, 0.0, 0.0, None)
+# what set_action scales by, as module globals (read on every step)
+_MAX_VELOCITY, _MAX_TURN_RATE = rules.MAX_VELOCITY, rules.MAX_TURN_RATE
+_GUN_TURN_RATE, _RADAR_TURN_RATE = rules.GUN_TURN_RATE, rules.RADAR_TURN_RATE
+_MIN_POWER, _POWER_RANGE = rules.MIN_BULLET_POWER, rules.MAX_BULLET_POWER - rules.MIN_BULLET_POWER
+_ACTION_SIZE = len(CONTINUOUS_ACTIONS)
 
 
 @dataclass(frozen=True)
@@ -186,15 +191,12 @@ class LearnerController:
             self._macro = index
             return
         values = action.tolist() if isinstance(action, np.ndarray) else [float(v) for v in action]
-        if len(values) != len(CONTINUOUS_ACTIONS):
-            raise ValueError(f"a continuous action has {len(CONTINUOUS_ACTIONS)} entries "
-                             f"{CONTINUOUS_ACTIONS}, not {len(values)}")
+        if len(values) != _ACTION_SIZE:
+            raise ValueError(f"a continuous action has {_ACTION_SIZE} entries {CONTINUOUS_ACTIONS}, not {len(values)}")
         velocity, body, gun, radar, fire = [(-1.0 if v < -1.0 else 1.0 if v > 1.0 else v) if v == v else 0.0
                                             for v in values]
-        self._rates = (velocity * rules.MAX_VELOCITY, body * rules.MAX_TURN_RATE, gun * rules.GUN_TURN_RATE,
-                        radar * rules.RADAR_TURN_RATE,
-                        rules.MIN_BULLET_POWER + fire * (rules.MAX_BULLET_POWER - rules.MIN_BULLET_POWER)
-                        if fire > 0 else None)
+        self._rates = (velocity * _MAX_VELOCITY, body * _MAX_TURN_RATE, gun * _GUN_TURN_RATE,
+                       radar * _RADAR_TURN_RATE, _MIN_POWER + fire * _POWER_RANGE if fire > 0 else None)
 
     def write_commands(self) -> None:
         """Write one turn of the held action into the commands the engine reads next turn."""
