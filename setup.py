@@ -103,11 +103,14 @@ def _extensions() -> list:
         _warn("Cython is not available; installing pure Python")
         return []
     try:
+        groups: dict[tuple, list[str]] = {}  # one cythonize call per set of directives, translating side by side
+        for path, directives in COMPILED.items():
+            groups.setdefault(tuple(sorted(directives.items())), []).append(path)
         extensions = [
             extension
-            for path, directives in COMPILED.items()
-            for extension in cythonize([path], build_dir="build/cython", quiet=True,
-                                       compiler_directives={**DIRECTIVES, **directives})
+            for directives, paths in groups.items()
+            for extension in cythonize(paths, build_dir="build/cython", quiet=True, nthreads=os.cpu_count() or 1,
+                                       compiler_directives={**DIRECTIVES, **dict(directives)})
         ]
     except Exception as exc:  # a module Cython cannot translate: the package still works as pure Python
         _warn(f"Cython could not translate the speed-ups ({exc}); installing pure Python")
