@@ -12,6 +12,7 @@ the source when they differ, so an edited ``.py`` in an editable install is neve
 from __future__ import annotations
 
 import importlib.util
+import json
 import os
 import sys
 from pathlib import Path
@@ -39,12 +40,16 @@ DIRECTIVES = {"language_level": 3, "binding": True, "embedsignature": True}
 MANIFEST = HERE / "arena" / "_build_manifest.json"
 
 
-def _source_digests(path: Path) -> dict:
-    """The digests arena/_compiled.py checks at import (loaded by path: the package's imports are not installed)."""
+def _guard():
+    """arena/_compiled.py, loaded by path (the package's own imports are not installed yet at build time)."""
     spec = importlib.util.spec_from_file_location("_tankarena_compiled", HERE / "arena" / "_compiled.py")
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
-    return module.source_digests(path)
+    return module
+
+
+def _save_manifest(path: Path, digests: dict) -> None:
+    path.write_text(json.dumps(digests, indent=1, sort_keys=True) + "\n")
 
 
 class OptionalBuildExt(build_ext):
@@ -75,22 +80,19 @@ def _warn(message: str) -> None:
 
 
 def _write_manifest() -> None:
-    import json
-
-    digests = {path[:-3].replace("/", "."): _source_digests(HERE / path) for path in COMPILED}
-    MANIFEST.write_text(json.dumps(digests, indent=1, sort_keys=True) + "\n")
+    """Record the digests arena/_compiled.py checks at import, for every module about to be compiled."""
+    guard = _guard()
+    _save_manifest(MANIFEST, {path[:-3].replace("/", "."): guard.source_digests(HERE / path) for path in COMPILED})
 
 
 def _forget(name: str, roots: list[Path]) -> None:
     """Drop a module that failed to compile from the manifests, so that an older build of it is never used."""
-    import json
-
     for root in roots:
         manifest = root / "arena" / "_build_manifest.json"
         if manifest.is_file():
             digests = json.loads(manifest.read_text())
             digests.pop(name, None)
-            manifest.write_text(json.dumps(digests, indent=1, sort_keys=True) + "\n")
+            _save_manifest(manifest, digests)
 
 
 def _extensions() -> list:

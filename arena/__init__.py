@@ -9,8 +9,7 @@ from typing import Any
 
 from arena import _compiled
 
-_compiled.use_fresh_sources(["arena.rules", "arena.geometry", "arena.controller", "arena.scoring", "arena.watchdog",
-                            "arena.battle"])
+_compiled.use_fresh_sources(__name__, __path__[0])
 
 from arena.battle import Battle, BattleResults, BattleSettings, BotFault, InitialPosition, RoundResult
 from arena.controller import Colors, Commands, Controller, RobotKind, RobotStatics

@@ -10,6 +10,7 @@ every module run from its source, compiled or not, which is how the tests compar
 from __future__ import annotations
 
 import hashlib
+import importlib.abc
 import importlib.machinery
 import importlib.util
 import json
@@ -51,19 +52,33 @@ def _matches(recorded: dict[str, str | None] | None, source: Path) -> bool:
     return recorded.get("py") == now["py"] and (now["pxd"] is None or recorded.get("pxd") == now["pxd"])
 
 
-def use_fresh_sources(names: list[str]) -> None:
-    """Import each module compiled if its build matches its source, from the source otherwise."""
+class _SourceFinder(importlib.abc.MetaPathFinder):
+    """Finds the modules whose builds are stale (or unwanted) in their ``.py`` files, ahead of the extensions."""
+
+    def __init__(self) -> None:
+        self.sources: dict[str, Path] = {}
+
+    def find_spec(self, name: str, path: object = None, target: object = None) -> importlib.machinery.ModuleSpec | None:
+        source = self.sources.get(name)
+        return None if source is None else importlib.util.spec_from_file_location(name, source)
+
+
+_FINDER = _SourceFinder()
+
+
+def use_fresh_sources(package: str, directory: str) -> None:
+    """Have each compiled module of ``package`` (its extension files in ``directory``) import compiled if its build
+    matches the module's source, from the source otherwise. Call it before the package imports its submodules."""
+    suffixes = tuple(importlib.machinery.EXTENSION_SUFFIXES)  # the builds this interpreter would import
     manifest: dict[str, dict[str, str | None]] | None = None
-    for name in names:
-        if name in sys.modules:
+    for entry in os.scandir(directory):
+        if not entry.name.endswith(suffixes):
             continue
-        spec = importlib.util.find_spec(name)
-        if not _is_extension(spec):
-            continue
-        assert spec is not None and spec.origin is not None
-        source = Path(spec.origin).parent / (name.rpartition(".")[2] + ".py")
-        if not source.is_file():
-            continue  # a compiled-only install: nothing to compare against
+        leaf = entry.name.split(".")[0]
+        name = f"{package}.{leaf}"
+        source = Path(directory) / f"{leaf}.py"
+        if name in sys.modules or not source.is_file():
+            continue  # already imported, or a compiled-only install with nothing to compare against
         if not _FORCE_PURE:
             if manifest is None:
                 manifest = _manifest()
@@ -71,17 +86,9 @@ def use_fresh_sources(names: list[str]) -> None:
                 continue
             warnings.warn(f"{name}: the compiled module was built from another {source.name}; running the source "
                           f"instead (rebuild with `pip install -e .` to get the compiled speed back)", stacklevel=2)
-        source_spec = importlib.util.spec_from_file_location(name, source)
-        assert source_spec is not None and source_spec.loader is not None
-        module = importlib.util.module_from_spec(source_spec)
-        sys.modules[name] = module
-        try:
-            source_spec.loader.exec_module(module)
-        except BaseException:
-            del sys.modules[name]
-            raise
-        parent, _, leaf = name.rpartition(".")
-        setattr(sys.modules[parent], leaf, module)  # as the import system does for a submodule
+        _FINDER.sources[name] = source
+    if _FINDER.sources and _FINDER not in sys.meta_path:
+        sys.meta_path.insert(0, _FINDER)
 
 
 def compiled_modules() -> list[str]:

@@ -6,7 +6,7 @@ Write a bot by subclassing :class:`Robot` (blocking calls), :class:`AdvancedRobo
 
 from arena import _compiled
 
-_compiled.use_fresh_sources(["bots.robot"])
+_compiled.use_fresh_sources(__name__, __path__[0])
 
 from bots import colors
 from bots.battle import create_battle, make_controllers, parse_positions

@@ -11,7 +11,7 @@ mode lives in :mod:`arena.envs.macro` (pure functions, shared with the learners 
 
 from arena import _compiled
 
-_compiled.use_fresh_sources(["arena.envs.observation", "arena.envs.core", "arena.envs.pettingzoo_env"])
+_compiled.use_fresh_sources(__name__, __path__[0])
 
 from arena.envs.core import ArenaConfig, ArenaCore, LearnerController
 from arena.envs.gym_env import ENV_ID, DuelEnv, register
