@@ -35,6 +35,9 @@ COMPILED = {
     "arena/envs/core.py": {"annotation_typing": False},
     "arena/envs/observation.py": {"annotation_typing": False},
     "arena/envs/pettingzoo_env.py": {"annotation_typing": False},
+    # the study's robot, every turn of every training round: the macro actions, the gun and the pilot
+    "arena/envs/macro.py": {"annotation_typing": False},
+    "brains/pilot.py": {"annotation_typing": False},
 }
 DIRECTIVES = {"language_level": 3, "binding": True, "embedsignature": True}
 MANIFEST = HERE / "arena" / "_build_manifest.json"

@@ -68,9 +68,12 @@ class StateLayout:
 
     def index(self, state: np.ndarray) -> int:
         """The flat table row of one raw state (C order over :attr:`shape`)."""
+        values = state.tolist() if isinstance(state, np.ndarray) else state  # Python floats: faster arithmetic
         row = 0
-        for f, b in zip(self.features, self.bins(state), strict=True):
-            row = row * f.levels + b
+        for f, value in zip(self.features, values, strict=True):
+            levels = f.levels
+            level = int((value - f.low) * levels / (f.high - f.low))
+            row = row * levels + (0 if level < 0 else levels - 1 if level >= levels else level)
         return row
 
     def scaled(self, states: np.ndarray) -> np.ndarray:

@@ -4,6 +4,13 @@ By default it is the study's: one hidden layer, the bipolar sigmoid, SGD with mo
 transition. The study's own ideas for doing better are options: deeper nets, other activations, Adam,
 experience replay, a target network, one output per action or one net per action.
 
+Online, the network plays and learns thousands of times per round, one tiny batch at a time, where torch's
+fixed cost per call (about 1 ms for one replay update of a 17-unit net) would dwarf the arithmetic.
+:class:`NumpyTwin` does those steps in numpy on the same float32 weights (about 25x faster): forward, the
+gradient of the same loss, and ``torch.optim.SGD``'s momentum rule, step for step (a test holds the two paths to
+each other). The torch module stays the model: pretraining fits it, files hold its ``state_dict``, and the
+twin's weights are written back before every save. Adam and the ``net-per-action`` head run on torch.
+
 Importing this module imports torch; ``import brains`` does not. Models are saved with ``torch.save`` as a
 dict of tensors and plain values and loaded with ``weights_only=True``: loading never unpickles objects.
 """
@@ -164,6 +171,127 @@ class ReplayBuffer:
         return np.append(rng.integers(self.size, size=min(count, self.size) - 1), newest)
 
 
+def _bipolar(x: np.ndarray) -> np.ndarray:
+    return np.tanh(0.5 * x)  # 2 / (1 + e^-x) - 1
+
+
+_NUMPY_ACTIVATIONS = {
+    # f(z) and f'(z) from f's output y (relu's from the output's sign, the same thing)
+    "bipolar-sigmoid": (_bipolar, lambda y: 0.5 * (1.0 - y * y)),
+    "tanh": (np.tanh, lambda y: 1.0 - y * y),
+    "sigmoid": (lambda x: 1.0 / (1.0 + np.exp(-x)), lambda y: y * (1.0 - y)),
+    "relu": (lambda x: np.maximum(x, 0.0), lambda y: (y > 0).astype(y.dtype)),
+}
+
+
+class NumpyTwin:
+    """A numpy copy of a :class:`QNetwork` (``action-input`` or ``action-outputs`` head) that plays and learns
+    as torch would: the same float32 weights, the same loss, ``torch.optim.SGD``'s momentum rule.
+
+    :meth:`pull` copies the torch weights in (after pretraining or loading), :meth:`push` writes them back.
+    """
+
+    def __init__(self, net: QNetwork, activation: str) -> None:
+        self.head = net.head
+        self.n_actions = net.n_actions
+        self.activate, self.slope = _NUMPY_ACTIVATIONS[activation]
+        self.codes = net.action_codes.numpy().copy() if net.head == "action-input" else None
+        self.weights: list[np.ndarray] = []
+        self.biases: list[np.ndarray] = []
+        self.target: tuple[list[np.ndarray], list[np.ndarray]] | None = None
+        self.velocity: list[np.ndarray] | None = None
+        self.pull(net)
+
+    @staticmethod
+    def supports(settings: NetSettings) -> bool:
+        """Whether the twin can stand in for torch with these settings."""
+        return settings.head in ("action-input", "action-outputs") and settings.optimizer == "sgd"
+
+    def _linears(self, net: QNetwork) -> list[nn.Linear]:
+        return [m for m in net.nets[0] if isinstance(m, nn.Linear)]
+
+    def pull(self, net: QNetwork) -> None:
+        """Take the torch network's weights (and forget the momentum, as a new optimizer would)."""
+        linears = self._linears(net)
+        self.weights = [layer.weight.detach().numpy().copy() for layer in linears]
+        self.biases = [layer.bias.detach().numpy().copy() for layer in linears]
+        self.velocity = None
+        self.sync_target()
+
+    def push(self, net: QNetwork) -> None:
+        """Write the weights into the torch network."""
+        with torch.no_grad():
+            for layer, weight, bias in zip(self._linears(net), self.weights, self.biases, strict=True):
+                layer.weight.copy_(torch.from_numpy(weight))
+                layer.bias.copy_(torch.from_numpy(bias))
+
+    def sync_target(self) -> None:
+        """The target network becomes a copy of the network."""
+        self.target = ([w.copy() for w in self.weights], [b.copy() for b in self.biases])
+
+    def _inputs(self, states: np.ndarray, actions: np.ndarray | None = None) -> np.ndarray:
+        """Network inputs: the states (with every action's code, or the given actions' codes)."""
+        if self.codes is None:
+            return states
+        if actions is None:
+            n = len(states)
+            return np.concatenate([np.repeat(states, self.n_actions, axis=0), np.tile(self.codes, (n, 1))], axis=1)
+        return np.concatenate([states, self.codes[actions]], axis=1)
+
+    def _forward(self, x: np.ndarray, weights: list[np.ndarray], biases: list[np.ndarray]
+                 ) -> tuple[np.ndarray, list[np.ndarray]]:
+        """The output and every layer's input."""
+        seen = [x]
+        for weight, bias in zip(weights[:-1], biases[:-1], strict=True):
+            x = self.activate(x @ weight.T + bias)
+            seen.append(x)
+        return x @ weights[-1].T + biases[-1], seen
+
+    def values(self, states: np.ndarray, target: bool = False) -> np.ndarray:
+        """Q(s, .) of encoded states, ``(n, n_actions)``, by the network or its target."""
+        weights, biases = self.target if target and self.target is not None else (self.weights, self.biases)
+        if self.codes is None:
+            return self._forward(states, weights, biases)[0]
+        # the first layer of every (state, action) pair: the state's part once, plus each action's part
+        first, columns = weights[0], states.shape[1]
+        x = self.activate((states @ first[:, :columns].T)[:, None, :] + (self.codes @ first[:, columns:].T + biases[0]))
+        for weight, bias in zip(weights[1:-1], biases[1:-1], strict=True):
+            x = self.activate(x @ weight.T + bias)
+        return (x @ weights[-1].T + biases[-1])[..., 0]
+
+    def step(self, states: np.ndarray, actions: np.ndarray, targets: np.ndarray, learning_rate: float,
+             momentum: float) -> float:
+        """One SGD step on the loss 0.5 mean (target - Q(s, a))^2; the last pair's error target - Q."""
+        n = len(states)
+        out, seen = self._forward(self._inputs(states, actions), self.weights, self.biases)
+        if self.codes is None:
+            values = out[np.arange(n), actions]
+        else:
+            values = out[:, 0]
+        error = targets - values
+        grad_out = np.zeros_like(out)
+        if self.codes is None:
+            grad_out[np.arange(n), actions] = -error / n
+        else:
+            grad_out[:, 0] = -error / n
+        grads: list[tuple[np.ndarray, np.ndarray]] = []
+        delta = grad_out
+        for layer in range(len(self.weights) - 1, -1, -1):
+            grads.append((delta.T @ seen[layer], delta.sum(axis=0)))
+            if layer:
+                delta = (delta @ self.weights[layer]) * self.slope(seen[layer])
+        grads.reverse()
+        if self.velocity is None:  # torch's first step: the buffer is the gradient itself
+            self.velocity = [g for pair in grads for g in pair]
+        else:
+            self.velocity = [momentum * v + g for v, g in zip(self.velocity, (g for pair in grads for g in pair),
+                                                             strict=True)]
+        params = [p for pair in zip(self.weights, self.biases, strict=True) for p in pair]
+        for param, velocity in zip(params, self.velocity, strict=True):
+            param -= learning_rate * velocity
+        return float(error[-1])
+
+
 class QNetworkBrain:
     """Q-learning with an MLP over the scaled state (the study's non-quantised inputs)."""
 
@@ -191,6 +319,8 @@ class QNetworkBrain:
         self.pretraining: dict = {}
         """What pretraining reported (cross-validation table, chosen setting), kept in the file."""
         self._centres = layout.centres()
+        self.twin = NumpyTwin(self.net, self.settings.activation) if NumpyTwin.supports(self.settings) else None
+        """The numpy twin that plays and learns online (None: torch does, for Adam and ``net-per-action``)."""
 
     def _make_optimizer(self) -> torch.optim.Optimizer:
         s = self.settings
@@ -209,6 +339,8 @@ class QNetworkBrain:
     # --- playing and learning ------------------------------------------------------------------------------
     def q_values(self, state: np.ndarray) -> np.ndarray:
         """The network's action values for one raw state."""
+        if self.twin is not None:
+            return self.twin.values(self.encode(state))[0].astype(np.float64)
         with torch.no_grad():
             return self.net(torch.from_numpy(self.encode(state)))[0].numpy().astype(np.float64)
 
@@ -233,6 +365,15 @@ class QNetworkBrain:
             actions = np.array([transition.action])
             rewards = np.array([transition.reward], dtype=np.float32)
             dones = np.array([float(transition.done)], dtype=np.float32)
+        twin = self.twin
+        if twin is not None:
+            next_values = twin.values(next_states, target=self.target is not None).max(axis=1)
+            targets = rewards + np.float32(s.discount) * (1.0 - dones) * next_values
+            error = twin.step(states, actions, targets.astype(np.float32), s.learning_rate, s.momentum)
+            self.updates += 1
+            if self.target is not None and self.updates % s.target_sync == 0:
+                twin.sync_target()
+            return error
         bootstrap = self.target if self.target is not None else self.net
         with torch.no_grad():
             next_values = bootstrap(torch.from_numpy(next_states)).max(dim=1).values
@@ -258,12 +399,29 @@ class QNetworkBrain:
         self.optimizer.zero_grad()
         loss.backward()
         self.optimizer.step()
+        if self.twin is not None:
+            self.twin.pull(self.net)
         return float(loss)
 
     def sync_target(self) -> None:
-        """Make the target network (if any) equal to the network, e.g. after pretraining."""
+        """Make the target network (if any) equal to the network, e.g. after pretraining; the numpy twin takes
+        the torch weights."""
+        if self.twin is not None:
+            self.twin.pull(self.net)
         if self.target is not None:
             self.target.load_state_dict(self.net.state_dict())
+
+    def sync_torch(self) -> None:
+        """Write the numpy twin's weights into the torch network (and its target), as before a save."""
+        if self.twin is not None:
+            self.twin.push(self.net)
+            if self.target is not None and self.twin.target is not None:
+                weights, biases = self.twin.target
+                with torch.no_grad():
+                    linears = [m for m in self.target.nets[0] if isinstance(m, nn.Linear)]
+                    for layer, weight, bias in zip(linears, weights, biases, strict=True):
+                        layer.weight.copy_(torch.from_numpy(weight))
+                        layer.bias.copy_(torch.from_numpy(bias))
 
     # --- files ---------------------------------------------------------------------------------------------
     def save(self, path: Path) -> None:
@@ -275,6 +433,7 @@ class QNetworkBrain:
                 "rounds_trained": self.rounds_trained, "training": self.training, "updates": self.updates,
                 "epsilon": self.epsilon, "pretraining": self.pretraining}
         tmp = path.with_name(path.name + ".tmp")
+        self.sync_torch()
         torch.save({"meta": json.dumps(meta), "state_dict": self.net.state_dict()}, tmp)
         tmp.replace(path)
 

@@ -39,6 +39,12 @@ STUDY_LAYOUT = StateLayout(tuple(
 PILOT_REWARD = replace(STUDY_REWARD, win=10.0, death=-10.0)
 """The study's event rewards (+3 bullet hits the enemy, -3 hit by a bullet, -2 hit by a robot, -2 hits a wall)
 plus terminal rewards this project adds: +10 for winning the round, -10 for dying."""
+WINNING_REWARD = RewardWeights(score=0.0, win=10.0, death=-10.0)
+"""The terminal rewards alone; with :attr:`PilotSettings.energy_reward` the ``winning`` preset."""
+REWARD_PRESETS = {"seed": (PILOT_REWARD, 0.0), "winning": (WINNING_REWARD, 0.1)}
+"""Reward options by name: (event weights, energy-gap weight). ``seed``: the study's four event rewards and
++-10 at the end. ``winning``: 0.1 per point of energy gained on the enemy (damage dealt, minus damage taken and
+energy spent, whatever caused it) and +-10 at the end, so that the reward-optimal policy is the one that wins."""
 
 _SPIN = macro.Orders(0.0, 0.0, 0.0, 2 * math.pi, None)
 
@@ -52,24 +58,47 @@ class PilotSettings:
     rewards: RewardWeights = PILOT_REWARD
     """The reward of each event (``score`` must be 0: the pilot pays event rewards only)."""
     fire: macro.FireRule = field(default_factory=macro.FireRule)
-    """The shared gun rule."""
+    """The shared gun rule (aim and power)."""
+    energy_reward: float = 0.0
+    """Reward per point the energy gap (own energy minus the enemy's last scanned energy) grows, paid at every
+    decision and at the end of the round."""
 
     def __post_init__(self) -> None:
         if self.turns_per_action < 1:
             raise ValueError(f"an action is held for at least one turn, not {self.turns_per_action}")
         if self.rewards.score != 0:
             raise ValueError("the pilot pays event rewards only; set RewardWeights(score=0.0, ...)")
+        if not math.isfinite(self.energy_reward):
+            raise ValueError(f"the energy reward must be a finite number, not {self.energy_reward}")
+
+    @classmethod
+    def preset(cls, rewards: str, **settings: object) -> PilotSettings:
+        """Settings with the reward option ``rewards`` (:data:`REWARD_PRESETS`) and any other fields."""
+        if rewards not in REWARD_PRESETS:
+            raise ValueError(f"the reward options are {', '.join(REWARD_PRESETS)}, not {rewards!r}")
+        weights, energy = REWARD_PRESETS[rewards]
+        return cls(rewards=weights, energy_reward=energy, **settings)  # type: ignore[arg-type]
+
+    @property
+    def reward_name(self) -> str:
+        """The preset these rewards are (``seed``, ``winning``) or ``custom``."""
+        for name, (weights, energy) in REWARD_PRESETS.items():
+            if (weights, energy) == (self.rewards, self.energy_reward):
+                return name
+        return "custom"
 
     def to_dict(self) -> dict:
         """A JSON-able form, saved with every trained brain so that it plays as it was trained."""
         return {"turns_per_action": self.turns_per_action, "rewards": asdict(self.rewards),
-                "fire": asdict(self.fire)}
+                "fire": asdict(self.fire), "energy_reward": self.energy_reward}
 
     @classmethod
     def from_dict(cls, data: dict) -> PilotSettings:
         """The settings :meth:`to_dict` described."""
-        return cls(int(data["turns_per_action"]), RewardWeights(**data["rewards"]),
-                   macro.FireRule(**data["fire"]))
+        fire = dict(data["fire"])
+        fire.setdefault("aim", "circular")  # saved before the gun was a setting: it was circular then
+        return cls(int(data["turns_per_action"]), RewardWeights(**data["rewards"]), macro.FireRule(**fire),
+                   float(data.get("energy_reward", 0.0)))
 
 
 @dataclass(slots=True)
@@ -115,6 +144,8 @@ class Pilot:
         self.turns_held = 0
         self.finished = False
         self.last_status: RobotStatus | None = None
+        self.energy_gap = 0.0
+        """Own energy minus the enemy's when the energy reward was last paid (both start at 100)."""
 
     def start_round(self, width: float, height: float) -> None:
         """Forget the last round; the battlefield size scales the x and y features."""
@@ -178,8 +209,20 @@ class Pilot:
         if decided:
             self._end()
 
+    def _pay_energy(self, own: float, enemy: float) -> None:
+        """The energy reward for the change of the gap since it was last paid."""
+        weight = self.settings.energy_reward
+        if weight:
+            gap = own - enemy
+            reward = weight * (gap - self.energy_gap)
+            self.energy_gap = gap
+            self.pending_reward += reward
+            self.stats.reward += reward
+
     def _decide(self, state: np.ndarray) -> None:
         """Choose the next action; a learning pilot first learns from the transition that just ended."""
+        if self.last_status is not None and self.enemy is not None:
+            self._pay_energy(self.last_status.energy, self.enemy.energy)
         brain = self.brain
         next_action = brain.act(state, self.explore)
         if self.state is not None and self.action is not None and self.learn:
@@ -192,6 +235,10 @@ class Pilot:
 
     def _end(self) -> None:
         """The round is decided (win or death): the terminal transition, then no more orders."""
+        if self.stats.won:
+            self._pay_energy(self.last_status.energy if self.last_status is not None else 0.0, 0.0)
+        else:
+            self._pay_energy(0.0, self.enemy.energy if self.enemy is not None else 100.0)
         if self.state is not None and self.action is not None and self.learn:
             self._learn(Transition(self.state, self.action, self.pending_reward, self.state, True))
         self.pending_reward = 0.0

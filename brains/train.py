@@ -40,9 +40,9 @@ METRIC_FIELDS = ("round", "reward", "won", "turns", "epsilon", "states_visited",
                  "pair_td", "seconds")
 """Columns of a metrics file, a row per round (``pair_td`` is empty if the pair was not updated)."""
 
-DEFAULT_PAIR = (STUDY_LAYOUT.index(np.array([0.45, 0.45, 300.0, 0.5])), 0)
-"""The state-action pair whose TD error e(s) is tracked: mid-field, enemy 250-500 px to the north-east-ish,
-circling clockwise (a pair every policy visits often)."""
+DEFAULT_PAIR = (STUDY_LAYOUT.index(np.array([0.45, 0.55, 100.0, 3.5])), 1)
+"""The state-action pair whose TD error e(s) is tracked: mid-field, the enemy within 250 px to the south-west,
+circling anticlockwise: the most updated pair of a 20,000-round table against SmoothSpinBot (3,141 updates)."""
 
 
 @dataclass(frozen=True, slots=True)
@@ -99,7 +99,10 @@ def _chunk_seed(seed: int, chunk_start: int) -> int:
 
 def _battle(controller: BrainController, opponent: Opponent, rounds: int, seed: int,
             max_turns: int | None) -> Battle:
-    settings = BattleSettings(num_rounds=rounds, turn_time_limit=None, max_turns_per_round=max_turns)
+    # No victory lap: the round is decided when the loser dies, and the 150 turns Robocode plays after that
+    # (about half of a round's turns) teach nothing and change no winner.
+    settings = BattleSettings(num_rounds=rounds, turn_time_limit=None, max_turns_per_round=max_turns,
+                              victory_lap_turns=0)
     return Battle(settings, [controller, *make_controllers([opponent], seed=seed)], seed=seed)
 
 
@@ -130,8 +133,12 @@ def _row(round_index: int, stats: RoundStats, turns: int, epsilon: float, states
 
 
 def train_online(brain: Brain, settings: TrainSettings, out: Path, metrics: Path | None = None,
-                 on_round: Callable[[dict], None] | None = None) -> Brain:
-    """Train ``brain`` from round ``brain.rounds_trained`` to ``settings.rounds``; checkpoints in ``out``."""
+                 on_round: Callable[[dict], None] | None = None,
+                 on_checkpoint: Callable[[Brain], None] | None = None) -> Brain:
+    """Train ``brain`` from round ``brain.rounds_trained`` to ``settings.rounds``; checkpoints in ``out``.
+
+    ``on_checkpoint(brain)`` runs after each checkpoint is saved (``brain.rounds_trained`` says which).
+    """
     out = Path(out)
     metrics = None if metrics is None else Path(metrics)
     first = brain.rounds_trained
@@ -172,6 +179,8 @@ def train_online(brain: Brain, settings: TrainSettings, out: Path, metrics: Path
                     raise RuntimeError(f"the learner failed in round {begin + fault.round}: {fault.detail}")
             brain.rounds_trained = begin + count
             brain.save(out)
+            if on_checkpoint is not None:
+                on_checkpoint(brain)
     finally:
         close()
     return brain
@@ -179,7 +188,8 @@ def train_online(brain: Brain, settings: TrainSettings, out: Path, metrics: Path
 
 def train_lut(settings: TrainSettings, out: Path, tabular: TabularSettings | None = None,
               metrics: Path | None = None, resume: bool = False,
-              on_round: Callable[[dict], None] | None = None) -> LookupTableBrain:
+              on_round: Callable[[dict], None] | None = None,
+              on_checkpoint: Callable[[Brain], None] | None = None) -> LookupTableBrain:
     """Train a look-up table from scratch (or, with ``resume``, from the checkpoint at ``out``)."""
     if resume and Path(out).is_file():
         brain = LookupTableBrain.load(out, layout=STUDY_LAYOUT)
@@ -187,7 +197,7 @@ def train_lut(settings: TrainSettings, out: Path, tabular: TabularSettings | Non
             raise BrainFileError(f"{out} was trained with {brain.settings}; resume it with the same settings")
     else:
         brain = LookupTableBrain(STUDY_LAYOUT, 4, tabular)
-    result = train_online(brain, settings, out, metrics, on_round)
+    result = train_online(brain, settings, out, metrics, on_round, on_checkpoint)
     assert isinstance(result, LookupTableBrain)
     return result
 
@@ -195,7 +205,8 @@ def train_lut(settings: TrainSettings, out: Path, tabular: TabularSettings | Non
 def train_nn(settings: TrainSettings, table: Path, out: Path, net: NetSettings | None = None,
              pretrain: PretrainSettings | None = None, refine_learning_rate: float | None = None,
              metrics: Path | None = None, cv_table: Path | None = None, resume: bool = False,
-             on_round: Callable[[dict], None] | None = None) -> tuple[QNetworkBrain, PretrainResult | None]:
+             on_round: Callable[[dict], None] | None = None,
+             on_checkpoint: Callable[[Brain], None] | None = None) -> tuple[QNetworkBrain, PretrainResult | None]:
     """Pretrain a network on the table at ``table`` (cross-validated), then refine it online.
 
     ``refine_learning_rate`` replaces the cross-validated step size for the online phase (None keeps it);
@@ -221,7 +232,9 @@ def train_nn(settings: TrainSettings, table: Path, out: Path, net: NetSettings |
             write_cv_table(result, Path(cv_table))
         brain.save(pretrained_path(out))
         brain.save(out)
-    refined = train_online(brain, settings, out, metrics, on_round)
+    if result is not None and on_checkpoint is not None:
+        on_checkpoint(brain)  # the pretrained network, before any refinement
+    refined = train_online(brain, settings, out, metrics, on_round, on_checkpoint)
     assert isinstance(refined, QNetworkBrain)
     return refined, result
 
@@ -264,9 +277,15 @@ def evaluate(brain: Brain, opponent: Opponent, rounds: int, seed: int, name: str
              keep_learning: bool = False) -> Evaluation:
     """Play ``rounds`` greedy rounds (no exploration) in one battle seeded ``seed``.
 
+    ``pilot`` is how the robot plays (gun, rewards, held turns); by default the one the brain was trained with.
+
     The brain is frozen unless ``keep_learning``: then it learns from every transition as it plays, as the
     study's robot did (it changes the brain in memory, not its file).
     """
+    if pilot is None:
+        from brains.specs import trained_pilot
+
+        pilot = trained_pilot(brain)  # as it was trained: its gun, its rewards
     controller = BrainController(brain, pilot, name=name, learn=keep_learning)
     rewards: list[float] = []
     wins = 0

@@ -11,10 +11,11 @@ y grows upwards.
   The body turns the short way, and drives backwards when the heading is over 90 degrees off, at full speed.
 - **Radar lock** (:func:`radar_turn`): with a scan from the last turn the radar turns twice the angle to the
   enemy, so it sweeps across it every turn; otherwise it spins.
-- **Gun rule** (:class:`FireRule`, :func:`aim`): circular targeting from the last two scans (speed and turn
-  rate held, path clamped to the field); power 3 up to 300 px, else 2; fired only when the gun is cool, the
-  scan is at most one turn old, the gun is within half the angle a tank spans at that distance, and 0.5 energy
-  remains.
+- **Gun rule** (:class:`FireRule`, :func:`aim`): where to aim is a setting. ``head-on`` (the default) aims at
+  the last scanned position; ``linear`` leads the target along its heading at its speed; ``circular`` also holds
+  its turn rate between the last two scans (both paths clamped to the field). The power is 3 up to 300 px, else
+  2, or one fixed power. The gun fires only when it is cool, the scan is at most one turn old, the gun is within
+  half the angle a tank spans at that distance, and 0.5 energy remains.
 - **State** (:func:`study_state`, :func:`quantise`, :func:`state_index`): x as a fraction of the field width
   (8 levels), y as a fraction of its height (6), distance to the enemy over 0-1000 px (4) and absolute bearing
   to it over 0-360 deg (4): 768 states.
@@ -25,6 +26,7 @@ from __future__ import annotations
 import enum
 import math
 from dataclasses import dataclass
+from typing import NamedTuple
 
 from arena import rules
 
@@ -40,6 +42,9 @@ MOVE_DISTANCE = 100.0
 _HALF_PI = math.pi / 2
 _TWO_PI = 2 * math.pi
 _HALF = rules.ROBOT_HALF_SIZE
+_SIZE = rules.ROBOT_SIZE
+_PI = math.pi
+_MIN_POWER = rules.MIN_BULLET_POWER
 
 
 class Action(enum.IntEnum):
@@ -61,8 +66,7 @@ NUM_ACTIONS = len(Action)
 _HEADING_OFFSET = (-_HALF_PI, _HALF_PI, 0.0, math.pi)
 
 
-@dataclass(frozen=True, slots=True)
-class EnemyTrack:
+class EnemyTrack(NamedTuple):
     """What the radar last saw of an enemy, in field coordinates."""
 
     x: float
@@ -76,8 +80,7 @@ class EnemyTrack:
     """Heading change per turn between the last two scans (radians)."""
 
 
-@dataclass(frozen=True, slots=True)
-class Orders:
+class Orders(NamedTuple):
     """One turn's commands: what a controller writes into :class:`arena.Commands` (or a bot sets)."""
 
     distance: float
@@ -92,12 +95,21 @@ class Orders:
     """Power of the bullet to fire, or None."""
 
 
+AIMS = ("head-on", "linear", "circular")
+"""The gun's aiming methods (:attr:`FireRule.aim`)."""
+
+
 @dataclass(frozen=True, slots=True)
 class FireRule:
-    """The shared gun: circular targeting with power chosen by distance."""
+    """The shared gun: an aiming method and a power rule, the same whatever the learner chooses."""
 
+    aim: str = "head-on"
+    """``head-on``: at the last scanned position; ``linear``: lead along the target's heading at its speed;
+    ``circular``: lead along the circle its last two scans imply."""
+    fixed_power: float | None = None
+    """Fire this power always; ``None``: ``near_power`` up to ``near_distance``, else ``far_power``."""
     near_distance: float = 300.0
-    """Up to this distance the gun fires ``near_power``."""
+    """Up to this distance the gun fires ``near_power`` (power by distance)."""
     near_power: float = 3.0
     """Bullet power at short range."""
     far_power: float = 2.0
@@ -109,11 +121,28 @@ class FireRule:
     max_scan_age: int = 1
     """Fire only on a scan at most this many turns old."""
 
+    def __post_init__(self) -> None:
+        if self.aim not in AIMS:
+            raise ValueError(f"the gun aims {', '.join(AIMS)}, not {self.aim!r}")
+        powers = (self.near_power, self.far_power) if self.fixed_power is None else (self.fixed_power,)
+        if not all(rules.MIN_BULLET_POWER <= p <= rules.MAX_BULLET_POWER for p in powers):
+            raise ValueError(f"bullet power is {rules.MIN_BULLET_POWER:g} to {rules.MAX_BULLET_POWER:g}, "
+                             f"not {', '.join(f'{p:g}' for p in powers)}")
+
     def power(self, distance: float, energy: float) -> float:
         """The bullet power for a shot at ``distance`` with ``energy`` left (0 = do not fire)."""
-        power = self.near_power if distance <= self.near_distance else self.far_power
+        if self.fixed_power is not None:
+            power = self.fixed_power
+        else:
+            power = self.near_power if distance <= self.near_distance else self.far_power
         power = min(power, energy - self.reserve_energy)
         return power if power >= rules.MIN_BULLET_POWER else 0.0
+
+    def describe(self) -> str:
+        """One line for reports: ``head-on, power 3 up to 300 px, else 2``."""
+        if self.fixed_power is not None:
+            return f"{self.aim}, power {self.fixed_power:g}"
+        return f"{self.aim}, power {self.near_power:g} up to {self.near_distance:g} px, else {self.far_power:g}"
 
 
 def track_enemy(previous: EnemyTrack | None, x: float, y: float, heading: float, bearing: float,
@@ -123,23 +152,23 @@ def track_enemy(previous: EnemyTrack | None, x: float, y: float, heading: float,
     absolute = heading + bearing
     turn_rate = 0.0
     if previous is not None and 0 < time - previous.time <= 3:
-        turn_rate = rules.normal_relative_angle(enemy_heading - previous.heading) / (time - previous.time)
+        turn_rate = rules.normal_relative_angle_float(enemy_heading - previous.heading) / (time - previous.time)
     return EnemyTrack(x + distance * math.sin(absolute), y + distance * math.cos(absolute), enemy_heading,
                       enemy_velocity, enemy_energy, time, turn_rate)
 
 
 def bearing_to(x: float, y: float, target_x: float, target_y: float) -> float:
     """Absolute bearing from ``(x, y)`` to the target, in [0, 2 pi)."""
-    return rules.normal_absolute_angle(math.atan2(target_x - x, target_y - y))
+    return rules.normal_absolute_angle_float(math.atan2(target_x - x, target_y - y))
 
 
 def steer(action: int, x: float, y: float, heading: float, target_x: float,
           target_y: float) -> tuple[float, float]:
     """Body turn (radians, right positive) and distance (px, negative: backwards) for a turn of ``action``."""
     desired = bearing_to(x, y, target_x, target_y) + _HEADING_OFFSET[action]
-    turn = rules.normal_relative_angle(desired - heading)
+    turn = rules.normal_relative_angle_float(desired - heading)
     if abs(turn) > _HALF_PI:
-        return rules.normal_relative_angle(turn + math.pi), -MOVE_DISTANCE
+        return rules.normal_relative_angle_float(turn + _PI), -MOVE_DISTANCE
     return turn, MOVE_DISTANCE
 
 
@@ -147,29 +176,38 @@ def radar_turn(x: float, y: float, radar_heading: float, enemy: EnemyTrack | Non
     """Radar turn for this turn: twice the offset to a scan from the last turn (a lock), else a full spin."""
     if enemy is None or time - enemy.time > 1:
         return _TWO_PI
-    offset = rules.normal_relative_angle(bearing_to(x, y, enemy.x, enemy.y) - radar_heading)
+    offset = rules.normal_relative_angle_float(bearing_to(x, y, enemy.x, enemy.y) - radar_heading)
     return 2.0 * offset if offset != 0 else 0.1
 
 
-def aim(x: float, y: float, enemy: EnemyTrack, power: float, time: int, width: float, height: float) -> float:
-    """Absolute gun heading to meet the enemy, predicted on its circle, by a bullet of ``power`` fired now."""
-    speed = rules.bullet_speed(max(power, rules.MIN_BULLET_POWER))
+def aim(x: float, y: float, enemy: EnemyTrack, power: float, time: int, width: float, height: float,
+        method: str = "head-on") -> float:
+    """Absolute gun heading for a bullet of ``power`` fired now, by ``method`` (:data:`AIMS`).
+
+    ``head-on`` aims at the scanned position. ``linear`` and ``circular`` predict the target's path from the
+    scan (straight on, or turning at its last turn rate), clamped to the field, to where the bullet meets it.
+    """
+    if method == "head-on":
+        return bearing_to(x, y, enemy.x, enemy.y)
+    if method != "linear" and method != "circular":
+        raise ValueError(f"the gun aims {', '.join(AIMS)}, not {method!r}")
+    speed = rules.bullet_speed(max(power, _MIN_POWER))
     px, py, heading = enemy.x, enemy.y, enemy.heading
-    velocity, turn_rate = enemy.velocity, enemy.turn_rate
+    velocity = enemy.velocity
+    turn_rate = enemy.turn_rate if method == "circular" else 0.0
     low_x, high_x, low_y, high_y = _HALF, width - _HALF, _HALF, height - _HALF
-    sin, cos, hypot = math.sin, math.cos, math.hypot
     catch_up = time - enemy.time  # turns from the scan to now, then the bullet's flight
     flight = 0
     while True:
         if catch_up > 0:
             catch_up -= 1
-        elif flight < 200 and flight * speed < hypot(px - x, py - y):
+        elif flight < 200 and flight * speed < math.hypot(px - x, py - y):
             flight += 1
         else:
             break
         heading += turn_rate
-        px += velocity * sin(heading)
-        py += velocity * cos(heading)
+        px += velocity * math.sin(heading)
+        py += velocity * math.cos(heading)
         if px < low_x:
             px = low_x
         elif px > high_x:
@@ -185,8 +223,8 @@ def on_target(x: float, y: float, gun_heading: float, aim_heading: float, enemy:
               tolerance: float) -> bool:
     """Whether a bullet along ``gun_heading`` is close enough to ``aim_heading`` to fire."""
     distance = max(math.hypot(enemy.x - x, enemy.y - y), 1.0)
-    allowed = tolerance * math.atan(rules.ROBOT_SIZE / distance)
-    return abs(rules.normal_relative_angle(aim_heading - gun_heading)) <= allowed
+    allowed = tolerance * math.atan(_SIZE / distance)
+    return abs(rules.normal_relative_angle_float(aim_heading - gun_heading)) <= allowed
 
 
 def orders(action: int, x: float, y: float, heading: float, gun_heading: float, radar_heading: float,
@@ -201,10 +239,10 @@ def orders(action: int, x: float, y: float, heading: float, gun_heading: float, 
         return Orders(distance, body_turn, 0.0, _TWO_PI, None)
     body_turn, distance = steer(action, x, y, heading, enemy.x, enemy.y)
     power = rule.power(math.hypot(enemy.x - x, enemy.y - y), energy)
-    gun_target = aim(x, y, enemy, power, time, width, height)
+    gun_target = aim(x, y, enemy, power, time, width, height, rule.aim)
     fire = (power > 0 and gun_heat == 0 and time - enemy.time <= rule.max_scan_age
             and on_target(x, y, gun_heading, gun_target, enemy, rule.aim_tolerance))
-    return Orders(distance, body_turn, rules.normal_relative_angle(gun_target - gun_heading),
+    return Orders(distance, body_turn, rules.normal_relative_angle_float(gun_target - gun_heading),
                   radar_turn(x, y, radar_heading, enemy, time), power if fire else None)
 
 

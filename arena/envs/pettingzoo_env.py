@@ -96,7 +96,8 @@ class ArenaParallelEnv(ArenaRendering, ParallelEnv):
     ``action_mode="discrete"``: ``Discrete(4)``, the seed study's macro actions (``arena.envs.macro``): 0
     circle the nearest known opponent clockwise, 1 anticlockwise, 2 drive towards it, 3 away, at full speed.
     Radar and gun are automatic: the radar locks on the opponent (and spins while none is in sight), the gun
-    aims by circular targeting and fires power 3 within 300 px, else 2, when the gun is cool, the scan fresh,
+    aims head-on (``FireRule(aim="linear")`` or ``"circular"`` to lead) and fires power 3 within 300 px, else 2,
+    when the gun is cool, the scan fresh,
     the gun on target and 0.5 energy would remain (``macro.FireRule``, option ``fire_rule``). The policy is
     recomputed every turn of the step.
 

@@ -83,3 +83,25 @@ def test_loading_never_unpickles_objects(tmp_path) -> None:
     torch.save(data, tmp_path / "mismatch.pt")
     with pytest.raises(BrainFileError, match="do not fit"):
         QNetworkBrain.load(tmp_path / "mismatch.pt")
+
+
+@pytest.mark.parametrize("settings", [
+    NetSettings(hidden=(17,), replay_size=64, batch_size=16, target_sync=10, learning_rate=0.01),
+    NetSettings(head="action-outputs", activation="tanh", hidden=(6, 5), learning_rate=0.01, momentum=0.5),
+    NetSettings(activation="relu", action_encoding="scalar", learning_rate=0.01, momentum=0.0),
+    NetSettings(activation="sigmoid", replay_size=20, batch_size=4, learning_rate=0.05),
+])
+def test_the_numpy_twin_learns_exactly_as_torch_does(settings: NetSettings, tmp_path) -> None:
+    fast, slow = QNetworkBrain(STUDY_LAYOUT, 4, settings, seed=8), QNetworkBrain(STUDY_LAYOUT, 4, settings, seed=8)
+    slow.twin = None  # torch's own forward, backward and SGD
+    assert fast.twin is not None
+    rng = np.random.default_rng(1)
+    for step in range(120):
+        state = np.array([rng.random(), rng.random(), rng.uniform(0, 1000), rng.uniform(0, 6.28)])
+        after = np.array([rng.random(), rng.random(), rng.uniform(0, 1000), rng.uniform(0, 6.28)])
+        transition = Transition(state, int(rng.integers(4)), float(rng.normal(0, 3)), after, step % 17 == 0)
+        assert fast.learn(transition) == pytest.approx(slow.learn(transition), rel=1e-4, abs=1e-4)
+    assert np.allclose(fast.q_values(STATE), slow.q_values(STATE), rtol=1e-4, atol=1e-4)
+    assert not np.allclose(fast.q_values(STATE), QNetworkBrain(STUDY_LAYOUT, 4, settings, seed=8).q_values(STATE))
+    fast.save(tmp_path / "m.pt")  # the twin's weights are what the file holds
+    assert np.array_equal(QNetworkBrain.load(tmp_path / "m.pt").q_values(STATE), fast.q_values(STATE))

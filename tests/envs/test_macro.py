@@ -57,7 +57,7 @@ def test_gun_rule_fires_on_target_when_cool() -> None:
 
 def test_aim_leads_a_moving_target() -> None:
     crossing = EnemyTrack(*NORTH_ENEMY, heading=math.pi / 2, velocity=8.0, energy=100.0, time=10)
-    lead = macro.aim(400.0, 300.0, crossing, 3.0, 10, 800, 600)
+    lead = macro.aim(400.0, 300.0, crossing, 3.0, 10, 800, 600, "linear")
     flight = 200 / math.sqrt(11**2 - 8**2)  # a power-3 bullet (11 px/turn) meets it after this many turns
     assert lead == pytest.approx(math.atan2(8 * flight, 200), abs=0.02)
 
