@@ -31,6 +31,8 @@ class ComparisonRow:
     mean_reward: float
     mean_turns: float
     rounds_per_second: float
+    gun: str = ""
+    """The gun it played with (``FireRule.describe()``)."""
 
 
 @dataclass(frozen=True, slots=True)
@@ -140,14 +142,12 @@ def write_report(directory: Path, title: str, rows: Sequence[ComparisonRow],
     """Write ``report.md`` and its figures into ``directory``; returns the report's path."""
     directory.mkdir(parents=True, exist_ok=True)
     lines = [f"# {title}", "", f"Made by `{command}`.", "", "## Greedy evaluation", "",
-             "| bot | spec | rounds | wins | win rate | 95% Wilson interval | mean reward | mean turns "
-             "| rounds/s |",
-             "|---|---|---:|---:|---:|---|---:|---:|---:|"]
+             "| bot | spec | gun | rounds | wins | win rate | 95% Wilson interval | mean reward | mean turns |",
+             "|---|---|---|---:|---:|---:|---|---:|---:|"]
     for r in rows:
         low, high = r.interval
-        lines.append(f"| {r.label} | `{r.spec}` | {r.rounds} | {r.wins} | {r.wins / r.rounds:.1%} | "
-                     f"[{low:.1%}, {high:.1%}] | {r.mean_reward:.1f} | {r.mean_turns:.0f} | "
-                     f"{r.rounds_per_second:.1f} |")
+        lines.append(f"| {r.label} | `{r.spec}` | {r.gun} | {r.rounds} | {r.wins} | {r.wins / r.rounds:.1%} | "
+                     f"[{low:.1%}, {high:.1%}] | {r.mean_reward:.1f} | {r.mean_turns:.0f} |")
     lines += ["", *notes, ""] if notes else [""]
     for h in histories:
         if h.chosen:

@@ -227,7 +227,8 @@ def train_nn(settings: TrainSettings, table: Path, out: Path, net: NetSettings |
         if refine_learning_rate is not None:
             brain.optimizer.param_groups[0]["lr"] = refine_learning_rate
             brain.settings = replace(brain.settings, learning_rate=refine_learning_rate)
-        brain.training = {"pretrained_on": str(table), "lut_rounds": lut.rounds_trained}
+        brain.training = {"pretrained_on": str(table), "lut_rounds": lut.rounds_trained,
+                          "pilot": settings.pilot.to_dict()}
         if cv_table is not None:
             write_cv_table(result, Path(cv_table))
         brain.save(pretrained_path(out))

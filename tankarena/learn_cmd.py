@@ -37,6 +37,7 @@ def register(app: typer.Typer) -> None:
     """Add ``train`` and ``compare`` to the ``tankarena`` app."""
     app.add_typer(train_app, name="train")
     app.command()(compare)
+    app.command()(study)
 
 
 def _fail(message: str) -> None:
@@ -105,15 +106,28 @@ def _progress(label: str, total: int, first: int) -> Iterator[Callable[[dict], N
     yield report
 
 
-def _pilot(turns_per_action: int, win_reward: float, death_reward: float):  # noqa: ANN202 - lazy import
+def _pilot(turns_per_action: int, rewards: str, win_reward: float | None, death_reward: float | None, gun: str,
+           power: float | None):  # noqa: ANN202 - lazy import
     from dataclasses import replace
 
-    from brains.pilot import PILOT_REWARD, PilotSettings
+    from arena.envs.macro import FireRule
+    from brains.pilot import PilotSettings
 
     try:
-        return PilotSettings(turns_per_action, replace(PILOT_REWARD, win=win_reward, death=death_reward))
+        pilot = PilotSettings.preset(rewards, turns_per_action=turns_per_action,
+                                     fire=FireRule(aim=gun, fixed_power=power))
+        terminal = {"win": win_reward, "death": death_reward}
+        return replace(pilot, rewards=replace(pilot.rewards, **{k: v for k, v in terminal.items() if v is not None}))
     except ValueError as exc:
         _fail(str(exc))
+
+
+Gun = Annotated[str, typer.Option(help="How the shared gun aims: head-on, linear or circular.")]
+Power = Annotated[float | None, typer.Option(
+    help="A fixed bullet power (0.1-3) [default: 3 up to 300 px, else 2]", show_default=False)]
+Rewards = Annotated[str, typer.Option(
+    help="winning (energy gained on the enemy, +-10 at the end) or seed (the seed study's event rewards, "
+         "+-10 at the end); README, 'Learning bots'.")]
 
 
 def _summary(what: str, out: Path, metrics: Path, rounds: int, first: int, seconds: float) -> None:
@@ -146,8 +160,13 @@ def train_lut(
     epsilon_end: EpsilonEnd = 0.05,
     decay_fraction: DecayFraction = 0.8,
     turns_per_action: Annotated[int, typer.Option(help="Turns each macro action is held.")] = 10,
-    win_reward: Annotated[float, typer.Option(help="Terminal reward for winning a round.")] = 10.0,
-    death_reward: Annotated[float, typer.Option(help="Terminal reward for dying.")] = -10.0,
+    gun: Gun = "head-on",
+    power: Power = None,
+    rewards: Rewards = "winning",
+    win_reward: Annotated[float | None, typer.Option(
+        help="Terminal reward for winning a round [default: 10]", show_default=False)] = None,
+    death_reward: Annotated[float | None, typer.Option(
+        help="Terminal reward for dying [default: -10]", show_default=False)] = None,
     max_turns: MaxTurns = 2000,
 ) -> None:
     """Train the study's look-up table with Q-learning (or SARSA) against an opponent."""
@@ -162,11 +181,14 @@ def train_lut(
         tabular = TabularSettings(algorithm, learning_rate, discount)  # type: ignore[arg-type]
         exploration = Exploration(epsilon_start, epsilon_end, decay_fraction)
         settings = TrainSettings(opponent, rounds, seed, exploration,
-                                 _pilot(turns_per_action, win_reward, death_reward), max_turns or None,
+                                 _pilot(turns_per_action, rewards, win_reward, death_reward, gun, power),
+                                 max_turns or None,
                                  checkpoint_every)
         first = LookupTableBrain.load(out).rounds_trained if resume and out.is_file() else 0
     except (ValueError, BrainFileError) as exc:
         _fail(str(exc))
+    if out.exists() and not resume:
+        _fail(f"{out} exists: continue its training with --resume, or name a new --out")
     started = time.perf_counter()
     try:
         with _progress("train lut", rounds, first) as on_round:
@@ -277,43 +299,66 @@ def compare(
     seed: Annotated[int, typer.Option(help="Seed of the evaluation battles (same for each learner).")] = 0,
     report: Annotated[Path | None, typer.Option(
         help="Write report.md and the study's plots into this directory.")] = None,
-    baseline: Annotated[bool, typer.Option(
-        help="Also evaluate an untrained table (greedy: always circle clockwise).")] = True,
+    baselines: Annotated[bool, typer.Option(
+        help="Also evaluate the baselines: the all-zero table, random actions, each fixed action.")] = True,
+    gun: Annotated[str | None, typer.Option(
+        help="Play every bot with this gun (head-on, linear, circular) instead of the one it was trained with.",
+        show_default=False)] = None,
+    power: Power = None,
     keep_learning: Annotated[bool, typer.Option(
         help="Greedy actions, but every brain keeps learning as it plays (as the study's robot did).")] = False,
 ) -> None:
     """Compare learned bots against one opponent: greedy win rates with 95% Wilson intervals."""
-    import torch
+    from dataclasses import replace
 
+    from arena.envs.macro import FireRule
     from brains.base import BrainFileError
-    from brains.lut import LookupTableBrain
-    from brains.pilot import STUDY_LAYOUT
+    from brains.baselines import BASELINES, baseline_brain
     from brains.specs import load_brain, spec_name, trained_pilot
     from brains.train import evaluate
     from tournaments.stats import wilson_interval
 
-    torch.set_num_threads(1)
+    if rounds < 1:
+        _fail(f"--rounds must be at least 1, not {rounds}")
+    if power is not None and gun is None:
+        _fail("--power changes the gun: give --gun too")
     _check_opponent(opponent)
     try:
         brains = [(spec_name(spec), spec, load_brain(spec)) for spec in specs]
+        override = FireRule(aim=gun, fixed_power=power) if gun is not None else None
     except (ValueError, BrainFileError) as exc:
         _fail(str(exc))
-    if baseline:
-        untrained = LookupTableBrain(STUDY_LAYOUT, 4)
-        untrained.training = dict(brains[0][2].training) if brains else {}
-        brains.append(("untrained", "(an all-zero table)", untrained))
+    if any(spec.lower().startswith("nn:") for spec in specs):
+        import torch
+
+        torch.set_num_threads(1)
+    pilots = {label: trained_pilot(brain) for label, _, brain in brains}
+    if override is not None:
+        pilots = {label: replace(pilot, fire=override) for label, pilot in pilots.items()}
+    if baselines:
+        reference = next(iter(pilots.values()), None)
+        if reference is None:
+            from brains.pilot import PilotSettings
+
+            reference = PilotSettings.preset("winning", fire=override or FireRule())
+        for name in BASELINES:
+            brains.append((name, "(baseline)", baseline_brain(name, seed)))
+            pilots[name] = reference
+    if not brains:
+        _fail("name at least one learned bot (lut:table.npz, nn:model.pt), or keep the baselines")
     from brains.report import ComparisonRow
 
     rows = []
+    width = max(len(label) for label, _, _ in brains) + 2
     for label, spec, brain in brains:
-        evaluation = evaluate(brain, opponent, rounds, seed, name=label, pilot=trained_pilot(brain),
-                              keep_learning=keep_learning)
+        pilot = pilots[label]
+        evaluation = evaluate(brain, opponent, rounds, seed, name=label, pilot=pilot, keep_learning=keep_learning)
         low, high = wilson_interval(evaluation.wins, evaluation.rounds)
         rows.append(ComparisonRow(label, spec, rounds, evaluation.wins, (low, high), evaluation.mean_reward,
-                                  evaluation.mean_turns, rounds / evaluation.seconds))
-        typer.echo(f"{label:<16} {evaluation.wins:>5}/{rounds} won  {evaluation.win_rate:6.1%}  "
+                                  evaluation.mean_turns, rounds / evaluation.seconds, pilot.fire.describe()))
+        typer.echo(f"{label:<{width}} {evaluation.wins:>5}/{rounds} won  {evaluation.win_rate:6.1%}  "
                    f"95% CI [{low:.1%}, {high:.1%}]  mean reward {evaluation.mean_reward:+7.1f}  "
-                   f"{rounds / evaluation.seconds:5.1f} rounds/s")
+                   f"gun {pilot.fire.describe()}")
     if report is not None:
         path = _write_report(report, rows, brains, opponent, rounds, seed, keep_learning)
         typer.echo(f"report: {path}", err=True)
@@ -326,7 +371,7 @@ def _write_report(directory: Path, rows: list, brains: list, opponent: str, roun
     histories = []
     seen_cv: list[dict] = []
     for label, spec, brain in brains:
-        if label == "untrained":
+        if spec == "(baseline)":
             continue
         metrics_path = brain.training.get("metrics")
         path = Path(metrics_path) if metrics_path else Path(spec.partition(":")[2]).with_suffix(".csv")
@@ -340,6 +385,110 @@ def _write_report(directory: Path, rows: list, brains: list, opponent: str, roun
     mode = "still learning from every transition" if keep_learning else "no learning"
     notes = [f"Greedy policies (no exploration, {mode}), {rounds} rounds each against {opponent}, "
              f"one battle seeded {seed} per learner. A win is the learner's WinEvent; intervals are 95% "
-             "Wilson score intervals.",
+             "Wilson score intervals. The baselines fly the first learner's robot (its gun, rewards and held "
+             "turns); the gun column says which gun each bot played with.",
              "Each learner's training is in its metrics file (a row per round); the plots come from them."]
     return write_report(directory, f"Learning bots against {opponent}", rows, histories, command, notes)
+
+
+SCALES = {"seed": {}, "quick": {"seeds": (1, 2, 3, 4, 5), "lut_rounds": 10_000, "nn_rounds": 10_000,
+                                "checkpoint_every": 2_500, "seed_reward_rounds": 10_000}}
+"""Study sizes: ``seed`` is the seed study's (LUT 100,000 rounds, NN 150,000, per seed); ``quick`` a tenth or less."""
+
+
+def study(
+    out: Annotated[Path, typer.Option(help="Folder of the study's tables, models, metrics and results.")] = Path(
+        "study"),
+    report: Annotated[Path | None, typer.Option(
+        help="Write report.md and its plots here [default: OUT/report]", show_default=False)] = None,
+    scale: Annotated[str, typer.Option(help="seed (the seed study's rounds) or quick.")] = "seed",
+    seeds: Annotated[int, typer.Option(help="Training seeds per learner (1, 2, ...).")] = 5,
+    lut_rounds: Annotated[int | None, typer.Option(help="LUT training rounds per seed [default: by --scale]",
+                                                   show_default=False)] = None,
+    nn_rounds: Annotated[int | None, typer.Option(help="NN refinement rounds per seed [default: by --scale]",
+                                                  show_default=False)] = None,
+    checkpoint_every: Annotated[int | None, typer.Option(
+        help="Rounds between greedy validation checkpoints [default: by --scale]", show_default=False)] = None,
+    final_rounds: Annotated[int, typer.Option(help="Greedy test rounds per learner against the opponent.")] = 1000,
+    general_rounds: Annotated[int, typer.Option(help="Greedy test rounds per learner against every sample bot.")
+                              ] = 200,
+    opponent: Opponent = "SmoothSpinBot",
+    gun: Annotated[str, typer.Option(help="head-on, linear or circular.")] = "head-on",
+    power: Annotated[float | None, typer.Option(help="A fixed bullet power [default: 3 up to 300 px, else 2]",
+                                                show_default=False)] = None,
+    rewards: Annotated[str, typer.Option(help="winning or seed (README).")] = "winning",
+    seed_reward_seeds: Annotated[int, typer.Option(
+        help="Extra LUTs trained with the seed's own rewards, to show what they teach (0: none).")] = 2,
+    seed_reward_rounds: Annotated[int | None, typer.Option(
+        help="Training rounds of each of those LUTs [default: by --scale]", show_default=False)] = None,
+    workers: Annotated[int, typer.Option(help="Jobs side by side [default: the machine's cores]",
+                                         show_default=False)] = 0,
+) -> None:
+    """The whole LUT vs NN study: LUT and NN per seed, baselines, curves and the report, on every core."""
+    from brains.study import StudyConfig, default_workers, run_study
+    from brains.study_report import write_study_report
+
+    if scale not in SCALES:
+        _fail(f"--scale is {' or '.join(SCALES)}, not {scale!r}")
+    _check_opponent(opponent)
+    if seeds < 1:
+        _fail(f"--seeds must be at least 1, not {seeds}")
+    given = {"lut_rounds": lut_rounds, "nn_rounds": nn_rounds, "checkpoint_every": checkpoint_every,
+             "seed_reward_rounds": seed_reward_rounds}
+    sizes = {**SCALES[scale], **{k: v for k, v in given.items() if v is not None}}
+    sizes.pop("seeds", None)
+    try:
+        config = StudyConfig(opponent=opponent, seeds=tuple(range(1, seeds + 1)), final_rounds=final_rounds,
+                             general_rounds=general_rounds, gun=gun, fixed_power=power, rewards=rewards,
+                             seed_reward_seeds=tuple(range(1, seed_reward_seeds + 1)),
+                             **sizes)  # type: ignore[arg-type]
+    except ValueError as exc:
+        _fail(str(exc))
+    workers = workers or default_workers()
+    started = time.perf_counter()
+    try:
+        with _study_progress() as on_progress:
+            run = run_study(config, out, workers, on_progress)
+    except ValueError as exc:
+        _fail(str(exc))
+    except KeyboardInterrupt:
+        typer.echo(f"\ninterrupted: run the same command again to resume the study in {out}", err=True)
+        raise typer.Exit(130) from None
+    seconds = time.perf_counter() - started
+    command = "tankarena " + " ".join(shlex.quote(arg) for arg in sys.argv[1:])
+    path = write_study_report(report or out / "report", out, command, seconds, workers)
+    typer.echo(path.read_text().split("\n## ", 2)[1].split("\n", 1)[1].strip())  # the headline section
+    typer.echo(f"\nstudy: {seconds / 60:.1f} min wall with {workers} workers; report {path}", err=True)
+    if run.failures:
+        for name, why in run.failures.items():
+            typer.echo(f"failed: {name}: {why}", err=True)
+        raise typer.Exit(1)
+
+
+@contextmanager
+def _study_progress() -> Iterator[Callable[[int, int], None]]:
+    """A progress bar of rounds played on a terminal; a line every 5% otherwise."""
+    if sys.stderr.isatty():
+        from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn, \
+            TimeRemainingColumn
+
+        with Progress(TextColumn("study"), BarColumn(), MofNCompleteColumn(), TextColumn("rounds"),
+                      TimeElapsedColumn(), TimeRemainingColumn(), transient=True) as progress:
+            task = progress.add_task("study", total=None)
+
+            def advance(done: int, total: int) -> None:
+                progress.update(task, completed=done, total=total)
+
+            yield advance
+        return
+    shown = [-1]
+    started = time.perf_counter()
+
+    def report(done: int, total: int) -> None:
+        step = int(20 * done / total) if total else 20
+        if step > shown[0]:
+            shown[0] = step
+            typer.echo(f"study: {done}/{total} rounds ({done / total:.0%}), {time.perf_counter() - started:.0f} s",
+                       err=True)
+
+    yield report

@@ -35,7 +35,9 @@ def test_train_resume_pretrain_refine_and_compare(tmp_path) -> None:
     result = runner.invoke(app, ["compare", f"lut:{table}", f"nn:{model}", "--opponent", "SittingDuck",
                                  "--rounds", "3", "--seed", "2", "--report", str(report)])
     assert result.exit_code == 0, result.output
-    assert "lut:t" in result.output and "nn:m" in result.output and "untrained" in result.output
+    assert "lut:t" in result.output and "nn:m" in result.output
+    assert all(name in result.output for name in ("zero", "random", "towards", "away"))
+    assert "gun head-on, power 3 up to 300 px, else 2" in result.output
     text = (report / "report.md").read_text()
     assert "95% Wilson interval" in text and "cumulative_reward.png" in text and "cv_rms_nn_m.png" in text
     assert {p.name for p in report.glob("*.png")} >= {"cumulative_reward.png", "win_rate.png", "td_error.png"}

@@ -1,0 +1,97 @@
+"""The whole study on a tiny scale: its jobs, its report, resuming, and results that do not depend on workers."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+from typer.testing import CliRunner
+
+from brains.baselines import BASELINES
+from brains.lut import LookupTableBrain
+from brains.study import StudyConfig, plan, run_job, run_study
+from brains.study_report import Rate, difference
+from tankarena.cli import app
+
+TINY = StudyConfig(opponent="SittingDuck", seeds=(1, 2), lut_rounds=40, nn_rounds=20, checkpoint_every=20,
+                   checkpoint_rounds=3, final_rounds=4, general_rounds=1, seed_reward_seeds=(1,),
+                   seed_reward_rounds=20, max_turns=300)
+
+
+@pytest.fixture(scope="module")
+def tiny_study(tmp_path_factory):
+    out = tmp_path_factory.mktemp("study")
+    return out, run_study(TINY, out, workers=2)
+
+
+def test_every_job_runs_and_the_report_has_every_part(tiny_study) -> None:
+    out, run = tiny_study
+    assert not run.failures
+    assert set(run.results) == {job.name for job in plan(TINY)}
+    assert {f"baseline-{name}" for name in BASELINES} <= set(run.results)
+    lut = run.results["lut-1"]["checkpoints"]
+    assert [row["round"] for row in lut] == [0, 20, 40]  # the all-zero table, then every checkpoint
+    nn = run.results["nn-1"]
+    assert [row["round"] for row in nn["checkpoints"]] == [0, 20]  # round 0: the pretrained network
+    best = next(row for row in nn["checkpoints"] if row["round"] == nn["best_round"])
+    assert best["wins"] >= nn["checkpoints"][0]["wins"]  # never worse than pretraining on validation
+    evaluation = run.results["eval-1"]
+    assert set(evaluation) == {"lut", "nn_pretrained", "nn_refined", "nn_best"}
+    assert evaluation["lut"]["rounds"] == 4 and len(evaluation["lut"]["general"]) == 13
+
+    from brains.study_report import write_study_report
+
+    text = write_study_report(out / "report", out, "tankarena study ...").read_text()
+    for part in ("## Headline", "Best baseline:", "gap to the best baseline", "## Baselines",
+                 "## What the seed's rewards teach", "## Settings", "| gun | head-on", "## Against every sample bot",
+                 "## The seed study's figures beside ours", "win_rate.png", "cv_rms.png", "td_error.png"):
+        assert part in text, part
+    assert "not the seed study's scale" in text
+    assert {p.name for p in (out / "report").glob("*.png")} >= {"win_rate.png", "cumulative_reward.png"}
+
+
+def test_a_finished_study_resumes_without_work_and_refuses_other_settings(tiny_study) -> None:
+    out, run = tiny_study
+    again = run_study(TINY, out, workers=2)
+    assert again.results == run.results and not again.failures
+    with pytest.raises(ValueError, match="other settings .*lut_rounds"):
+        run_study(StudyConfig(**{**TINY.to_dict(), "lut_rounds": 60}), out)
+
+
+def test_a_job_gives_the_same_result_in_any_process(tiny_study, tmp_path) -> None:
+    out, run = tiny_study
+    job = next(j for j in plan(TINY) if j.name == "lut-2")
+    again = run_job(job, TINY, tmp_path)  # here, not in a worker, and alone
+    drop = lambda r: {k: v for k, v in r.items() if k != "seconds"}  # noqa: E731
+    assert drop(again) == drop(run.results["lut-2"])
+    assert np.array_equal(LookupTableBrain.load(tmp_path / "lut-2.npz").q, LookupTableBrain.load(out / "lut-2.npz").q)
+
+
+def test_a_saved_study_carries_its_gun_and_settings(tiny_study) -> None:
+    out, _ = tiny_study
+    saved = StudyConfig.from_dict(json.loads((out / "study.json").read_text()))
+    assert saved == TINY
+    table = LookupTableBrain.load(out / "lut-1.npz")
+    assert table.training["pilot"]["fire"]["aim"] == "head-on"
+    assert table.training["pilot"]["energy_reward"] == TINY.pilot().energy_reward
+    seed_table = LookupTableBrain.load(out / "lut-seed-rewards-1.npz")
+    assert seed_table.training["pilot"]["rewards"]["hit_robot"] == -2.0
+
+
+def test_newcombe_interval_of_a_difference() -> None:
+    d, low, high = difference(Rate(90, 100), Rate(70, 100))
+    assert d == pytest.approx(0.2) and 0.08 < low < 0.1 and 0.3 < high < 0.32
+    assert difference(Rate(50, 100), Rate(50, 100))[1] < 0 < difference(Rate(50, 100), Rate(50, 100))[2]
+
+
+def test_bad_study_options_are_clear_errors(tmp_path) -> None:
+    runner = CliRunner()
+    result = runner.invoke(app, ["study", "--gun", "sniper", "--out", str(tmp_path / "s")])
+    assert result.exit_code == 2 and "the gun aims head-on, linear, circular" in result.output
+    result = runner.invoke(app, ["study", "--scale", "huge", "--out", str(tmp_path / "s")])
+    assert result.exit_code == 2 and "--scale is seed or quick" in result.output
+    result = runner.invoke(app, ["study", "--rewards", "money", "--out", str(tmp_path / "s")])
+    assert result.exit_code == 2 and "the reward options are seed, winning" in result.output
+    result = runner.invoke(app, ["study", "--lut-rounds", "0", "--out", str(tmp_path / "s")])
+    assert result.exit_code == 2 and "lut_rounds must be at least 1" in result.output
