@@ -1,15 +1,17 @@
-"""The whole LUT vs NN study with the default settings, timed phase by phase.
+"""The whole LUT vs NN study, end to end and timed: ``tankarena study`` with its progress bar, then the figures.
 
-    python benchmarks/learning_study.py [OUT_DIR] [--seed S] [--opponent NAME]
+    python benchmarks/learning_study.py [--out DIR] [any tankarena study option...]
 
-Runs ``tankarena train lut``, ``tankarena train nn`` and ``tankarena compare`` (each with its default settings)
-and prints, per phase, the wall time, the CPU time of the process (on a shared machine the difference is time
-spent waiting for a core) and the rounds per second. The report lands in ``OUT_DIR/report``.
+Runs ``tankarena study`` (by default at the seed study's scale: 5 training seeds, LUT 100,000 rounds and NN
+150,000 rounds each, on every core) and prints its wall time and CPU time, the load average, and per job the
+rounds played per second, from which the time of other scales follows. The target: under 30 minutes on a
+2-core machine.
 """
 
 from __future__ import annotations
 
 import argparse
+import json
 import os
 import resource
 import shutil
@@ -19,45 +21,31 @@ import time
 from pathlib import Path
 
 
-def _run(label: str, args: list[str]) -> tuple[float, float]:
-    """Run one ``tankarena`` command; its wall and CPU seconds."""
-    tankarena = shutil.which("tankarena") or str(Path(sys.executable).with_name("tankarena"))
-    before = resource.getrusage(resource.RUSAGE_CHILDREN)
-    started = time.perf_counter()
-    print(f"$ tankarena {' '.join(args)}", flush=True)
-    subprocess.run([tankarena, *args], check=True)
-    wall = time.perf_counter() - started
-    after = resource.getrusage(resource.RUSAGE_CHILDREN)
-    cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
-    print(f"  {label}: {wall:.0f} s wall, {cpu:.0f} s CPU", flush=True)
-    return wall, cpu
-
-
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("out", nargs="?", type=Path, default=Path("study"))
-    parser.add_argument("--seed", type=int, default=1)
-    parser.add_argument("--opponent", default="SmoothSpinBot")
-    options = parser.parse_args()
-    out: Path = options.out
-    out.mkdir(parents=True, exist_ok=True)
-    seed, opponent = str(options.seed), options.opponent
-    table, model = out / "table.npz", out / "model.pt"
-    phases = [
-        ("train lut", ["train", "lut", "--opponent", opponent, "--seed", seed, "--out", str(table)]),
-        ("train nn (cross-validation + refinement)",
-         ["train", "nn", "--from-lut", str(table), "--opponent", opponent, "--seed", seed, "--out", str(model)]),
-        ("compare (1000 greedy rounds per bot, 4 bots)",
-         ["compare", f"lut:{table}", f"nn:{model}", f"nn:{model.with_suffix('.pretrained.pt')}",
-          "--opponent", opponent, "--rounds", "1000", "--seed", str(options.seed + 1000),
-          "--report", str(out / "report")]),
-    ]
+    parser.add_argument("--out", type=Path, default=Path("study"))
+    options, rest = parser.parse_known_args()
+    tankarena = shutil.which("tankarena") or str(Path(sys.executable).with_name("tankarena"))
+    args = [tankarena, "study", "--out", str(options.out), *rest]
     load = os.getloadavg()[0]
-    totals = [_run(label, args) for label, args in phases]
-    wall = sum(t[0] for t in totals)
-    cpu = sum(t[1] for t in totals)
-    print(f"whole study: {wall / 60:.1f} min wall, {cpu / 60:.1f} min CPU "
-          f"(load average {load:.1f} at the start, {os.getloadavg()[0]:.1f} at the end, {os.cpu_count()} cores)")
+    print("$ " + " ".join(["tankarena", *args[1:]]), flush=True)
+    started = time.perf_counter()
+    code = subprocess.run(args).returncode
+    wall = time.perf_counter() - started
+    usage = resource.getrusage(resource.RUSAGE_CHILDREN)
+    cpu = usage.ru_utime + usage.ru_stime
+    print(f"\nwhole study: {wall / 60:.1f} min wall, {cpu / 60:.1f} min CPU on {os.cpu_count()} cores "
+          f"(load average {load:.1f} at the start, {os.getloadavg()[0]:.1f} at the end); target: under 30 min")
+    results = options.out / "results"
+    config = json.loads((options.out / "study.json").read_text()) if (options.out / "study.json").is_file() else {}
+    for path in sorted(results.glob("*.json")) if results.is_dir() else []:
+        data = json.loads(path.read_text())
+        if "seconds" in data:
+            kind = "lut" if path.stem.startswith("lut") else "nn"
+            rounds = config.get("seed_reward_rounds" if "seed-rewards" in path.stem else f"{kind}_rounds", 0)
+            rate = f", {rounds / data['seconds']:.0f} rounds/s" if data["seconds"] > 0 and rounds else ""
+            print(f"  {path.stem}: {data['seconds'] / 60:.1f} min in its worker{rate}")
+    sys.exit(code)
 
 
 if __name__ == "__main__":
