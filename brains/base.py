@@ -158,6 +158,33 @@ class Brain(Protocol):
         ...
 
 
+def saved_kind(path: Path) -> str | None:
+    """``"lut"`` for a tankarena table file, ``"nn"`` for a torch file, None for anything else (by its contents,
+    not its name), so that a file given to the wrong loader gets a message naming the right one."""
+    import zipfile
+
+    try:
+        with zipfile.ZipFile(path) as archive:
+            names = archive.namelist()
+    except (OSError, zipfile.BadZipFile):
+        return None
+    if {"q.npy", "visits.npy", "meta.npy"} <= set(names):
+        return "lut"
+    if any(name.endswith("/data.pkl") or name == "data.pkl" for name in names):
+        return "nn"
+    return None
+
+
+def wrong_kind(path: Path, wanted: str) -> BrainFileError | None:
+    """The error for a table given where a model is wanted, or the other way round (None if it is neither)."""
+    found = saved_kind(path)
+    if found is None or found == wanted:
+        return None
+    what = {"lut": "a look-up table (.npz)", "nn": "a network model (.pt, a torch file)"}[found]
+    return BrainFileError(f"{path} is {what}, not {'a look-up table' if wanted == 'lut' else 'a network model'}: "
+                          f"name it as {found}:{path}")
+
+
 def check_layout(expected: StateLayout, found: StateLayout, path: Path) -> None:
     """Raise a :class:`BrainFileError` if a file's layout is not the one the caller needs."""
     if expected != found:

@@ -14,7 +14,7 @@ from typing import Literal
 
 import numpy as np
 
-from brains.base import BrainFileError, StateLayout, Transition, check_layout
+from brains.base import BrainFileError, StateLayout, Transition, check_layout, wrong_kind
 
 FORMAT = "tankarena-lut-1"
 """The format tag written into every table file."""
@@ -122,11 +122,17 @@ class LookupTableBrain:
         path = Path(path)
         if not path.is_file():
             raise BrainFileError(f"no table file at {path}")
+        wrong = wrong_kind(path, "lut")
+        if wrong is not None:
+            raise wrong
         try:
             with np.load(path, allow_pickle=False) as data:
+                if not isinstance(data, np.lib.npyio.NpzFile):
+                    raise ValueError("it holds one array, not a table's archive")
                 arrays = {name: data[name] for name in data.files}
         except (zipfile.BadZipFile, ValueError, OSError, EOFError) as exc:
-            raise BrainFileError(f"{path} is not a tankarena look-up table (.npz): {exc}") from None
+            reason = "it is not an .npz archive" if "pickled" in str(exc) else str(exc)
+            raise BrainFileError(f"{path} is not a tankarena look-up table (.npz): {reason}") from None
         if not {"q", "visits", "meta"} <= arrays.keys():
             raise BrainFileError(f"{path} is an .npz file but not a tankarena look-up table "
                                  f"(it holds {sorted(arrays)}, a table holds q, visits and meta)")

@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import copy
 import json
+import zipfile
 from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Literal
@@ -27,7 +28,7 @@ import numpy as np
 import torch
 from torch import nn
 
-from brains.base import BrainFileError, StateLayout, Transition, check_layout
+from brains.base import BrainFileError, StateLayout, Transition, check_layout, wrong_kind
 
 FORMAT = "tankarena-nn-1"
 """The format tag written into every model file."""
@@ -264,10 +265,7 @@ class NumpyTwin:
         """One SGD step on the loss 0.5 mean (target - Q(s, a))^2; the last pair's error target - Q."""
         n = len(states)
         out, seen = self._forward(self._inputs(states, actions), self.weights, self.biases)
-        if self.codes is None:
-            values = out[np.arange(n), actions]
-        else:
-            values = out[:, 0]
+        values = out[np.arange(n), actions] if self.codes is None else out[:, 0]
         error = targets - values
         grad_out = np.zeros_like(out)
         if self.codes is None:
@@ -444,6 +442,11 @@ class QNetworkBrain:
         path = Path(path)
         if not path.is_file():
             raise BrainFileError(f"no model file at {path}")
+        wrong = wrong_kind(path, "nn")
+        if wrong is not None:
+            raise wrong
+        if not zipfile.is_zipfile(path):  # every torch.save since torch 1.6 writes a zip archive
+            raise BrainFileError(f"{path} is not a tankarena model (.pt): it is not a torch file")
         try:
             data = torch.load(path, map_location="cpu", weights_only=True)
         except Exception as exc:  # noqa: BLE001 - torch raises many kinds for a file that is not a model

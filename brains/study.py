@@ -34,8 +34,8 @@ from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
 from arena.envs import macro
-from brains.baselines import BASELINES, RandomBrain, baseline_brain
 from brains.base import Brain
+from brains.baselines import BASELINES, RandomBrain, baseline_brain
 from brains.pilot import PilotSettings
 
 VALIDATION_SEED = 7_000_001

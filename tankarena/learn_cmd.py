@@ -236,10 +236,14 @@ def train_nn(
     epsilon_end: EpsilonEnd = 0.05,
     decay_fraction: DecayFraction = 0.8,
     max_turns: MaxTurns = 2000,
+    gun: Annotated[str | None, typer.Option(
+        help="Refine with this gun (head-on, linear, circular) [default: the table's]", show_default=False)] = None,
+    power: Power = None,
 ) -> None:
     """Pretrain a Q-network on a table (k-fold cross-validation), then refine it online against an opponent.
 
-    The network flies the same pilot (held turns, rewards, gun rule) the table was trained with.
+    The network flies the same pilot (held turns, rewards, gun) the table was trained with, unless --gun says
+    otherwise.
     """
     import torch
 
@@ -263,8 +267,16 @@ def train_nn(
         pretrain = PretrainSettings(folds, _sizes(hidden_sizes), _floats(learning_rates, "learning rate"),
                                     _floats(momenta, "momentum"), epochs)
         exploration = Exploration(epsilon_start, epsilon_end, decay_fraction)
-        settings = TrainSettings(opponent, rounds, seed, exploration, trained_pilot(table), max_turns or None,
-                                 checkpoint_every)
+        pilot = trained_pilot(table)
+        if gun is not None:
+            from dataclasses import replace
+
+            from arena.envs.macro import FireRule
+
+            pilot = replace(pilot, fire=FireRule(aim=gun, fixed_power=power))
+        elif power is not None:
+            _fail("--power changes the gun: give --gun too")
+        settings = TrainSettings(opponent, rounds, seed, exploration, pilot, max_turns or None, checkpoint_every)
         first = QNetworkBrain.load(out).rounds_trained if resume and out.is_file() else 0
     except (ValueError, BrainFileError) as exc:
         _fail(str(exc))
@@ -469,8 +481,14 @@ def study(
 def _study_progress() -> Iterator[Callable[[int, int], None]]:
     """A progress bar of rounds played on a terminal; a line every 5% otherwise."""
     if sys.stderr.isatty():
-        from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn, \
-            TimeRemainingColumn
+        from rich.progress import (
+            BarColumn,
+            MofNCompleteColumn,
+            Progress,
+            TextColumn,
+            TimeElapsedColumn,
+            TimeRemainingColumn,
+        )
 
         with Progress(TextColumn("study"), BarColumn(), MofNCompleteColumn(), TextColumn("rounds"),
                       TimeElapsedColumn(), TimeRemainingColumn(), transient=True) as progress:

@@ -58,7 +58,7 @@ def test_wrong_files_are_clear_errors(tmp_path) -> None:
     with pytest.raises(BrainFileError, match="no model file"):
         QNetworkBrain.load(tmp_path / "missing.pt")
     LookupTableBrain(STUDY_LAYOUT, 4).save(tmp_path / "table.npz")
-    with pytest.raises(BrainFileError, match="not a tankarena model"):
+    with pytest.raises(BrainFileError, match="not a network model"):
         QNetworkBrain.load(tmp_path / "table.npz")
     torch.save({"weights": torch.zeros(2)}, tmp_path / "other.pt")
     with pytest.raises(BrainFileError, match="no meta and state_dict"):
@@ -105,3 +105,17 @@ def test_the_numpy_twin_learns_exactly_as_torch_does(settings: NetSettings, tmp_
     assert not np.allclose(fast.q_values(STATE), QNetworkBrain(STUDY_LAYOUT, 4, settings, seed=8).q_values(STATE))
     fast.save(tmp_path / "m.pt")  # the twin's weights are what the file holds
     assert np.array_equal(QNetworkBrain.load(tmp_path / "m.pt").q_values(STATE), fast.q_values(STATE))
+
+
+def test_a_table_and_a_model_given_to_the_wrong_loader_name_the_right_one(tmp_path) -> None:
+    LookupTableBrain(STUDY_LAYOUT, 4).save(tmp_path / "table.npz")
+    QNetworkBrain(STUDY_LAYOUT, 4).save(tmp_path / "model.pt")
+    (tmp_path / "notes.txt").write_text("not a brain")
+    with pytest.raises(BrainFileError, match=r"is a look-up table \(.npz\), not a network model: name it as lut:"):
+        QNetworkBrain.load(tmp_path / "table.npz")
+    with pytest.raises(BrainFileError, match=r"is a network model .*, not a look-up table: name it as nn:"):
+        LookupTableBrain.load(tmp_path / "model.pt")
+    with pytest.raises(BrainFileError, match="not a tankarena look-up table .*: it is not an .npz archive"):
+        LookupTableBrain.load(tmp_path / "notes.txt")
+    with pytest.raises(BrainFileError, match="it is not a torch file"):
+        QNetworkBrain.load(tmp_path / "notes.txt")
