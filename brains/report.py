@@ -96,8 +96,19 @@ def _plots(histories: Sequence[LearnerHistory], directory: Path) -> list[tuple[s
         figure("cumulative_reward.png", "Cumulative reward per round", "cumulative reward",
                lambda ax: [ax.plot(np.arange(1, len(h.metrics["reward"]) + 1), np.cumsum(h.metrics["reward"]),
                                    label=h.label) for h in trained])
-        figure("win_rate.png", f"Win rate per {BLOCK} rounds", "win rate",
-               lambda ax: [ax.plot(*_blocks(h.metrics["won"]), marker=".", label=h.label) for h in trained])
+        def win_rate(ax) -> None:  # noqa: ANN001 - matplotlib Axes
+            from tournaments.stats import wilson_interval
+
+            for h in trained:
+                x, rates = _blocks(h.metrics["won"])
+                line = ax.plot(x, rates, marker=".", label=h.label)[0]
+                size = min(BLOCK, len(h.metrics["won"]))
+                bands = np.array([wilson_interval(round(r * size), size) for r in rates])
+                ax.fill_between(x, bands[:, 0], bands[:, 1], color=line.get_color(), alpha=0.2)
+            ax.set_ylim(0, 1.02)
+
+        figure("win_rate.png", f"Win rate per {BLOCK} training rounds (exploring and learning; 95% Wilson bands)",
+               "win rate", win_rate)
         figure("reward_per_block.png", f"Mean reward per round, per {BLOCK} rounds", "mean reward",
                lambda ax: [ax.plot(*_blocks(h.metrics["reward"]), marker=".", label=h.label)
                            for h in trained])

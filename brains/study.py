@@ -380,6 +380,7 @@ def run_study(config: StudyConfig, out: Path, workers: int = 2,
     _check_config(out, config)
     jobs = {job.name: job for job in plan(config)}
     run = StudyRun(config, load_results(out))
+    load_results_before = dict(run.results)
     total = sum(job.rounds for job in jobs.values())
     done = sum(jobs[name].rounds for name in run.results if name in jobs)
     started = time.perf_counter()
@@ -417,7 +418,26 @@ def run_study(config: StudyConfig, out: Path, workers: int = 2,
             if on_progress is not None:
                 on_progress(min(done, total), total)
     run.seconds = time.perf_counter() - started
+    _log_run(out, run, workers, sorted(set(run.results) - set(load_results_before)))
     return run
+
+
+def _log_run(out: Path, run: StudyRun, workers: int, jobs: list[str]) -> None:
+    """Append this run's wall time to ``runs.json``: the report's timing, across resumed runs."""
+    path = out / "runs.json"
+    runs = json.loads(path.read_text()) if path.is_file() else []
+    runs.append({"seconds": round(run.seconds, 1), "workers": workers, "jobs": jobs,
+                 "failures": sorted(run.failures), "cpus": os.cpu_count()})
+    path.write_text(json.dumps(runs, indent=1))
+
+
+def study_seconds(out: Path) -> tuple[float, int] | None:
+    """Wall seconds of every run of the study in ``out`` and the number of runs (None if none was logged)."""
+    path = Path(out) / "runs.json"
+    if not path.is_file():
+        return None
+    runs = [r for r in json.loads(path.read_text()) if r["jobs"]]
+    return sum(r["seconds"] for r in runs), len(runs)
 
 
 def default_workers() -> int:

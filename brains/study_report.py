@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import json
 import math
+import os
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -17,7 +18,7 @@ import numpy as np
 
 from brains.baselines import BASELINES
 from brains.report import read_metrics
-from brains.study import StudyConfig, load_results, sample_opponents
+from brains.study import StudyConfig, load_results, sample_opponents, study_seconds
 from tournaments.stats import wilson_interval
 
 LEARNERS = {"lut": "LUT", "nn_pretrained": "NN pretrained", "nn_refined": "NN refined (last)",
@@ -86,8 +87,21 @@ def _fmt_gap(d: tuple[float, float, float]) -> str:
     return f"{100 * d[0]:+.1f} points [{100 * d[1]:+.1f}, {100 * d[2]:+.1f}]"
 
 
-def write_study_report(directory: Path, out: Path, command: str, seconds: float | None = None,
-                       workers: int | None = None) -> Path:
+def _timing(out: Path) -> str:
+    """How long the study took, from its run log (or, for a study run before there was one, from the span
+    between its settings file and its last result)."""
+    logged = study_seconds(out)
+    if logged is not None:
+        seconds, runs = logged
+        return f"{seconds / 60:.1f} min wall" + (f" over {runs} runs (resumed)" if runs > 1 else "")
+    files = sorted((Path(out) / "results").glob("*.json"), key=lambda p: p.stat().st_mtime)
+    if not files:
+        return "no finished job yet"
+    span = files[-1].stat().st_mtime - (Path(out) / "study.json").stat().st_mtime
+    return f"{span / 60:.1f} min wall (from the times of its settings file and its last result)"
+
+
+def write_study_report(directory: Path, out: Path, command: str) -> Path:
     """Write ``report.md`` and its figures for the study in ``out``; returns the report's path."""
     directory = Path(directory)
     directory.mkdir(parents=True, exist_ok=True)
@@ -101,8 +115,7 @@ def write_study_report(directory: Path, out: Path, command: str, seconds: float 
     best_name = max(base_rates, key=lambda n: base_rates[n].value) if base_rates else None
 
     lines = [f"# LUT vs NN against {config.opponent}", "",
-             f"Made by `{command}`" + (f" in {seconds / 60:.1f} min wall with {workers} workers" if seconds else "")
-             + ".", ""]
+             f"Made by `{command}` in {_timing(out)} on a machine with {os.cpu_count()} cores.", ""]
     scale = (f"{len(config.seeds)} training seeds; per seed the LUT trains {config.lut_rounds:,} rounds and the "
              f"NN refines {config.nn_rounds:,} rounds")
     if (config.lut_rounds, config.nn_rounds) != (SEED_STUDY["lut_rounds"], SEED_STUDY["nn_rounds"]):

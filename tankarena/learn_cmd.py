@@ -468,7 +468,7 @@ def study(
         raise typer.Exit(130) from None
     seconds = time.perf_counter() - started
     command = "tankarena " + " ".join(shlex.quote(arg) for arg in sys.argv[1:])
-    path = write_study_report(report or out / "report", out, command, seconds, workers)
+    path = write_study_report(report or out / "report", out, command)
     typer.echo(path.read_text().split("\n## ", 2)[1].split("\n", 1)[1].strip())  # the headline section
     typer.echo(f"\nstudy: {seconds / 60:.1f} min wall with {workers} workers; report {path}", err=True)
     if run.failures:

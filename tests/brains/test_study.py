@@ -43,6 +43,7 @@ def test_every_job_runs_and_the_report_has_every_part(tiny_study) -> None:
     from brains.study_report import write_study_report
 
     text = write_study_report(out / "report", out, "tankarena study ...").read_text()
+    assert "min wall on a machine with" in text
     for part in ("## Headline", "Best baseline:", "gap to the best baseline", "## Baselines",
                  "## What the seed's rewards teach", "## Settings", "| gun | head-on", "## Against every sample bot",
                  "## The seed study's figures beside ours", "win_rate.png", "cv_rms.png", "td_error.png"):
@@ -75,6 +76,11 @@ def test_a_saved_study_carries_its_gun_and_settings(tiny_study) -> None:
     table = LookupTableBrain.load(out / "lut-1.npz")
     assert table.training["pilot"]["fire"]["aim"] == "head-on"
     assert table.training["pilot"]["energy_reward"] == TINY.pilot().energy_reward
+    from brains.nn import QNetworkBrain
+    from brains.specs import trained_pilot
+
+    for name in ("nn-1.pt", "nn-1.pretrained.pt", "nn-1.best.pt"):
+        assert trained_pilot(QNetworkBrain.load(out / name)) == TINY.pilot(), name
     seed_table = LookupTableBrain.load(out / "lut-seed-rewards-1.npz")
     assert seed_table.training["pilot"]["rewards"]["hit_robot"] == -2.0
 
