@@ -47,8 +47,9 @@ class ArenaConfig:
 
     n_agents: int = 1
     """Learner tanks, named ``agent_0``, ``agent_1``, ..."""
-    opponents: Sequence[BotSpec] = ()
-    """Bots besides the learners: names (``"SpinBot"``, ``"path/bot.py:Class"``), classes or controllers."""
+    opponents: Sequence[BotSpec] | None = None
+    """Bots besides the learners: names (``"SpinBot"``, ``"path/bot.py:Class"``), classes or controllers.
+    ``None`` (the default): SpinBot for a single agent, none when agents fight each other."""
     action_mode: ActionMode = "continuous"
     """``"continuous"``: a Box of rates and fire power; ``"discrete"``: the seed study's 4 macro actions."""
     observation: ObservationMode = "vector"
@@ -71,6 +72,8 @@ class ArenaConfig:
     def __post_init__(self) -> None:
         if self.n_agents < 1:
             raise ValueError(f"n_agents must be at least 1, not {self.n_agents}")
+        if self.opponents is None:  # env() with no arguments plays: one agent against SpinBot
+            object.__setattr__(self, "opponents", ("SpinBot",) if self.n_agents == 1 else ())
         if self.n_agents + len(self.opponents) < 2:
             raise ValueError("a battle needs at least two tanks: add opponents or agents")
         if self.action_mode not in ("continuous", "discrete"):

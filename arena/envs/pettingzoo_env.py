@@ -144,10 +144,11 @@ class ArenaParallelEnv(ArenaRendering, ParallelEnv):
     standing still), then a new battle; ``reset(seed=...)`` always starts a new battle.
 
     ## Arguments
-    ``parallel_env(n_agents=1, opponents=(), action_mode="continuous", observation="vector",
+    ``parallel_env(n_agents=1, opponents=None, action_mode="continuous", observation="vector",
     turns_per_action=1, max_cycles=3000, reward="score", settings=BattleSettings(turn_time_limit=None),
     positions=None, fire_rule=FireRule(), obstacles=(), render_mode=None)``: see
-    :class:`arena.envs.ArenaConfig`.
+    :class:`arena.envs.ArenaConfig`. With no arguments, one agent plays SpinBot (``opponents=None``: SpinBot for
+    one agent, no bots when agents fight each other).
     ``render_mode``: None, ``"rgb_array"`` (``render()`` returns the battle as an RGB array) or ``"human"`` (a
     window, drawn after every step).
 

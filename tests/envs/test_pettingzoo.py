@@ -67,3 +67,15 @@ def test_rgb_array_is_the_battlefield() -> None:
 def test_arena_exposes_the_constructors() -> None:
     assert arena.env is env and arena.parallel_env is parallel_env
     assert arena.raw_env(opponents=["SittingDuck"]).metadata["name"] == "tankarena_v0"
+
+
+def test_the_constructors_play_with_no_arguments() -> None:
+    """PettingZoo's first step: env() as it is. One agent against SpinBot; two agents fight each other alone."""
+    api_test(arena.env(), num_cycles=50)
+    parallel_api_test(arena.parallel_env(), num_cycles=50)
+    e = arena.raw_env()
+    e.reset(seed=3)
+    assert e.agents == ["agent_0"] and e.unwrapped.config.opponents == ("SpinBot",)
+    assert arena.parallel_env(n_agents=2).config.opponents == ()
+    with pytest.raises(ValueError, match="at least two tanks"):
+        arena.parallel_env(opponents=())
