@@ -219,10 +219,11 @@ class NumpyTwin:
         self.velocity = None
         self.sync_target()
 
-    def push(self, net: QNetwork) -> None:
-        """Write the weights into the torch network."""
+    def push(self, net: QNetwork, target: bool = False) -> None:
+        """Write the weights (or the target network's) into a torch network."""
+        weights, biases = self.target if target and self.target is not None else (self.weights, self.biases)
         with torch.no_grad():
-            for layer, weight, bias in zip(self._linears(net), self.weights, self.biases, strict=True):
+            for layer, weight, bias in zip(self._linears(net), weights, biases, strict=True):
                 layer.weight.copy_(torch.from_numpy(weight))
                 layer.bias.copy_(torch.from_numpy(bias))
 
@@ -413,13 +414,8 @@ class QNetworkBrain:
         """Write the numpy twin's weights into the torch network (and its target), as before a save."""
         if self.twin is not None:
             self.twin.push(self.net)
-            if self.target is not None and self.twin.target is not None:
-                weights, biases = self.twin.target
-                with torch.no_grad():
-                    linears = [m for m in self.target.nets[0] if isinstance(m, nn.Linear)]
-                    for layer, weight, bias in zip(linears, weights, biases, strict=True):
-                        layer.weight.copy_(torch.from_numpy(weight))
-                        layer.bias.copy_(torch.from_numpy(bias))
+            if self.target is not None:
+                self.twin.push(self.target, target=True)
 
     # --- files ---------------------------------------------------------------------------------------------
     def save(self, path: Path) -> None:
