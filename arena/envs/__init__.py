@@ -5,21 +5,49 @@
 >>> import gymnasium, arena.envs
 >>> env = gymnasium.make("tankarena/Duel-v0", opponent="SpinBot")                  # doctest: +SKIP
 
-Importing this package registers ``tankarena/Duel-v0`` with Gymnasium. The macro-action policy of the discrete
-mode lives in :mod:`arena.envs.macro` (pure functions, shared with the learners in ``brains/``).
+Importing this package registers ``tankarena/Duel-v0`` with Gymnasium when Gymnasium is installed (the ``rl``
+extra). The environments themselves, and PettingZoo, load on first use, so that the macro-action policy of
+:mod:`arena.envs.macro` (pure functions, shared with the learners in ``brains/``) needs neither library.
 """
+
+import importlib
+import importlib.util
+from typing import Any
 
 from arena import _compiled
 
 _compiled.use_fresh_sources(__name__, __path__[0])
 
-from arena.envs.core import ArenaConfig, ArenaCore, LearnerController
-from arena.envs.gym_env import ENV_ID, DuelEnv, register
 from arena.envs.macro import Action, FireRule
-from arena.envs.pettingzoo_env import ArenaAECEnv, ArenaParallelEnv, env, parallel_env, raw_env
 from arena.envs.rewards import SCORE_REWARD, STUDY_REWARD, RewardWeights
 
-register()
+_LAZY = {
+    "ArenaConfig": "core", "ArenaCore": "core", "LearnerController": "core",
+    "ENV_ID": "gym_env", "DuelEnv": "gym_env", "register": "gym_env",
+    "ArenaAECEnv": "pettingzoo_env", "ArenaParallelEnv": "pettingzoo_env", "env": "pettingzoo_env",
+    "parallel_env": "pettingzoo_env", "raw_env": "pettingzoo_env",
+}
+"""Names served from their modules on first use."""
+
+
+def __getattr__(name: str) -> Any:
+    """The environments and their configuration, imported on first use."""
+    module = _LAZY.get(name)
+    if module is None:
+        raise AttributeError(f"module 'arena.envs' has no attribute {name!r}")
+    try:
+        value = getattr(importlib.import_module(f"arena.envs.{module}"), name)
+    except ModuleNotFoundError as exc:
+        if exc.name in ("gymnasium", "pettingzoo"):
+            raise ModuleNotFoundError(f"the environments need {exc.name}: pip install 'tankarena[rl]'",
+                                      name=exc.name) from None
+        raise
+    globals()[name] = value
+    return value
+
+
+if importlib.util.find_spec("gymnasium") is not None and importlib.util.find_spec("pettingzoo") is not None:
+    importlib.import_module("arena.envs.gym_env").register()
 
 __all__ = [
     "ENV_ID", "SCORE_REWARD", "STUDY_REWARD", "Action", "ArenaAECEnv", "ArenaConfig", "ArenaCore",

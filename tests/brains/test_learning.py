@@ -62,3 +62,33 @@ def test_learned_bot_specs_play_in_ordinary_battles(tmp_path) -> None:
     assert [r.winner for r in results.rounds] == ["lut:table", "lut:table"]
     with pytest.raises(ValueError, match="lut:path/to/table.npz"):
         load_brain("lut:")
+
+
+def test_tables_train_and_play_without_the_rl_and_learn_extras(tmp_path) -> None:
+    """A base install (no gymnasium, pettingzoo or torch) trains a table and plays it in a battle."""
+    import subprocess
+    import sys
+
+    code = f"""
+import sys
+for name in ("gymnasium", "pettingzoo", "torch"):
+    sys.modules[name] = None  # as if not installed: importing them raises
+from arena import BattleSettings
+from bots import create_battle
+from brains.pilot import PilotSettings
+from brains.specs import load_brain_bot
+from brains.train import TrainSettings, train_lut
+train_lut(TrainSettings(opponent="SittingDuck", rounds=2, seed=1, max_turns_per_round=200,
+                        pilot=PilotSettings(turns_per_action=5)), r"{tmp_path / 't.npz'}")
+bot = load_brain_bot(r"lut:{tmp_path / 't.npz'}")
+print(create_battle([bot, "SittingDuck"], BattleSettings(num_rounds=1, turn_time_limit=None), seed=2).run().table())
+import arena.envs
+try:
+    arena.envs.parallel_env
+except ModuleNotFoundError as exc:
+    print(exc)
+"""
+    result = subprocess.run([sys.executable, "-W", "ignore", "-c", code], capture_output=True, text=True)
+    assert result.returncode == 0, result.stderr
+    assert "lut:t" in result.stdout
+    assert "the environments need gymnasium: pip install 'tankarena[rl]'" in result.stdout

@@ -185,7 +185,7 @@ def test_bad_options_say_what_is_allowed() -> None:
     with pytest.raises(ValueError, match="reward must be one of"):
         parallel_env(opponents=["SittingDuck"], reward="points")
     with pytest.raises(ValueError, match="at least two tanks"):
-        parallel_env()
+        parallel_env(opponents=())  # parallel_env() alone plays SpinBot
     with pytest.raises(TypeError, match="n_agents= is not an option"):
         DuelEnv(n_agents=2)
     par = parallel_env(opponents=["SittingDuck"], action_mode="discrete")
