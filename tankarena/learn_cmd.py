@@ -46,6 +46,16 @@ def _fail(message: str) -> None:
     fail(message)
 
 
+def _need(command: str, *modules: str) -> None:
+    """Stop with one line naming the extra to install if a module ``command`` needs is missing."""
+    import importlib.util
+
+    extras = {"torch": "learn", "matplotlib": "report"}
+    for module in modules:
+        if importlib.util.find_spec(module) is None:
+            _fail(f"{command} needs {module}: pip install 'tankarena[{extras[module]}]'")
+
+
 def _floats(text: str, what: str) -> tuple[float, ...]:
     try:
         values = tuple(float(v) for v in text.split(",") if v.strip())
@@ -245,6 +255,7 @@ def train_nn(
     The network flies the same pilot (held turns, rewards, gun) the table was trained with, unless --gun says
     otherwise.
     """
+    _need("train nn", "torch")
     import torch
 
     from brains.base import BrainFileError
@@ -340,7 +351,10 @@ def compare(
         override = FireRule(aim=gun, fixed_power=power) if gun is not None else None
     except (ValueError, BrainFileError) as exc:
         _fail(str(exc))
-    if any(spec.lower().startswith("nn:") for spec in specs):
+    if report is not None:
+        _need("compare --report", "matplotlib")
+    if any(spec.strip().lower().startswith("nn:") for spec in specs):
+        _need("compare nn:...", "torch")
         import torch
 
         torch.set_num_threads(1)
@@ -437,6 +451,7 @@ def study(
                                          show_default=False)] = 0,
 ) -> None:
     """The whole LUT vs NN study: LUT and NN per seed, baselines, curves and the report, on every core."""
+    _need("study", "torch", "matplotlib")
     from brains.study import StudyConfig, default_workers, run_study
     from brains.study_report import write_study_report
 

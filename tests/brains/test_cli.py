@@ -54,3 +54,17 @@ def test_errors_for_people(tmp_path) -> None:
     assert result.exit_code == 2 and "not a tankarena model" in result.output
     result = runner.invoke(app, ["train", "lut", "--algorithm", "td-lambda", "--out", str(tmp_path / "t.npz")])
     assert result.exit_code == 2 and "'q-learning' or 'sarsa'" in result.output
+
+
+def test_a_missing_extra_is_named_in_one_line(tmp_path) -> None:
+    import subprocess
+    import sys
+
+    code = ("import sys; sys.modules['torch'] = None\n"
+            "from tankarena.cli import main; sys.argv = ['tankarena'] + sys.argv[1:]; main()")
+    for args, message in ((["train", "nn", "--from-lut", str(tmp_path / "t.npz")], "train nn needs torch"),
+                          (["study", "--out", str(tmp_path / "s")], "study needs torch")):
+        result = subprocess.run([sys.executable, "-W", "ignore", "-c", code, *args], capture_output=True, text=True)
+        assert result.returncode == 2, result.stderr
+        assert f"{message}: pip install 'tankarena[learn]'" in result.stderr
+        assert "Traceback" not in result.stderr
