@@ -7,6 +7,7 @@ its layout and settings, so a table can never be loaded into a pilot with a diff
 from __future__ import annotations
 
 import json
+import math
 import zipfile
 from dataclasses import asdict, dataclass
 from pathlib import Path
@@ -18,6 +19,28 @@ from brains.base import BrainFileError, StateLayout, Transition, check_layout, w
 
 FORMAT = "tankarena-lut-1"
 """The format tag written into every table file."""
+MAX_ARRAY_BYTES = 256 * 2**20
+"""The largest array a table file may hold (the study's table is 24 KB): a crafted file is refused before
+anything is allocated for it."""
+
+
+def _check_sizes(path: Path) -> None:
+    """Refuse an archive whose arrays (as their headers declare them) would be too large to load."""
+    try:
+        with zipfile.ZipFile(path) as archive:
+            for info in archive.infolist():
+                with archive.open(info) as member:
+                    major, _ = np.lib.format.read_magic(member)
+                    read = np.lib.format.read_array_header_1_0 if major == 1 else np.lib.format.read_array_header_2_0
+                    shape, _, dtype = read(member)
+                size = math.prod(shape) * dtype.itemsize
+                if max(size, info.file_size) > MAX_ARRAY_BYTES:
+                    raise BrainFileError(f"{path}: its array {info.filename} would take {max(size, info.file_size):,} "
+                                         f"bytes, more than a table may ({MAX_ARRAY_BYTES:,})")
+    except BrainFileError:
+        raise
+    except (zipfile.BadZipFile, ValueError, OSError, EOFError) as exc:
+        raise BrainFileError(f"{path} is not a tankarena look-up table (.npz): {exc}") from None
 
 
 @dataclass(frozen=True, slots=True)
@@ -125,6 +148,8 @@ class LookupTableBrain:
         wrong = wrong_kind(path, "lut")
         if wrong is not None:
             raise wrong
+        if zipfile.is_zipfile(path):
+            _check_sizes(path)
         try:
             with np.load(path, allow_pickle=False) as data:
                 if not isinstance(data, np.lib.npyio.NpzFile):

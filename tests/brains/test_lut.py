@@ -82,3 +82,17 @@ def test_wrong_layout_and_wrong_files_are_clear_errors(tmp_path) -> None:
     np.savez(tmp_path / "pickled.npz", q=np.array([{"evil": 1}], dtype=object), visits=np.zeros(1), meta=np.array("{}"))
     with pytest.raises(BrainFileError):
         LookupTableBrain.load(tmp_path / "pickled.npz")
+
+
+def test_a_crafted_table_is_refused_before_anything_is_allocated(tmp_path) -> None:
+    import io
+    import zipfile
+
+    from brains.base import BrainFileError
+
+    header = io.BytesIO()
+    np.lib.format.write_array_header_1_0(header, {"descr": "<f8", "fortran_order": False, "shape": (2**20, 2**10)})
+    with zipfile.ZipFile(tmp_path / "big.npz", "w") as archive:  # an 8 GB array declared in a few bytes
+        archive.writestr("q.npy", header.getvalue())
+    with pytest.raises(BrainFileError, match="would take 8,589,934,592 bytes"):
+        LookupTableBrain.load(tmp_path / "big.npz")
