@@ -82,13 +82,13 @@ def tournament(
             fail("--resume needs the --out directory of the tournament to finish")
         out = Path("results") / f"{mode or 'round-robin'}-{time.strftime('%Y%m%d-%H%M%S')}"
     resuming = resume and (out / CONFIG_FILE).exists()
-    try:
+    try:  # the options first: a wrong one is refused before any bot is loaded
+        options = RunOptions(backend=backend, workers=workers, memory_limit_mb=memory_limit or None,  # type: ignore[arg-type]
+                             match_timeout=match_timeout or None, ray_address=ray_address)
         config = _config(given, out if resuming else None)
         check_bots(config)
     except (ValueError, StoreError) as exc:  # BotLoadError is a ValueError
         fail(str(exc))
-    options = RunOptions(backend=backend, workers=workers, memory_limit_mb=memory_limit or None,  # type: ignore[arg-type]
-                         match_timeout=match_timeout or None, ray_address=ray_address)
     console = _console()
     where = "in this process" if backend == "serial" else f"on {workers} {backend} worker(s)"
     typer.echo(f"tournament: {config.mode} of {len(config.bots)} bots, {config.rounds} rounds per pairing, "

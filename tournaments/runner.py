@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import contextlib
+import math
 import os
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -30,6 +31,18 @@ class RunOptions:
     """Seconds after which a match's worker is killed and the match recorded as failed."""
     ray_address: str | None = None
     """The Ray cluster to join; None starts a local one."""
+
+    def __post_init__(self) -> None:
+        if self.backend not in ("serial", "process", "ray"):
+            raise ValueError(f"unknown backend {self.backend!r}; choose serial, process or ray")
+        if self.workers < 1:
+            raise ValueError(f"workers must be at least 1, not {self.workers}")
+        if self.memory_limit_mb is not None and not self.memory_limit_mb > 0:
+            raise ValueError(f"the memory limit is a number of MB above 0 (0 on the command line: none), "
+                             f"not {self.memory_limit_mb}")
+        if self.match_timeout is not None and not (math.isfinite(self.match_timeout) and self.match_timeout > 0):
+            raise ValueError(f"the match timeout is a number of seconds above 0 (0 on the command line: none), "
+                             f"not {self.match_timeout}")
 
 
 def make_backend(options: RunOptions) -> Backend:

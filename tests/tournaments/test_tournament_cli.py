@@ -32,6 +32,10 @@ def _run(*args: str) -> tuple[int, str]:
     (["tournament", "SpinBot", "Fire", "--width", "50"], "width must be between"),
     (["tournament", "SpinBot"], "at least 2 bots"),
     (["tournament", "--resume"], "--resume needs the --out"),
+    (["tournament", "SpinBot", "Fire", "--match-timeout", "-1"], "the match timeout is a number of seconds above 0"),
+    (["tournament", "SpinBot", "Fire", "--match-timeout", "nan"], "the match timeout is a number of seconds"),
+    (["tournament", "SpinBot", "Fire", "--memory-limit", "-5"], "the memory limit is a number of MB above 0"),
+    (["tournament", "SpinBot", "Fire", "--workers", "0"], "workers must be at least 1"),
     (["report", "/nonexistent/dir"], "holds no tournament"),
 ])
 def test_mistakes_get_one_line_and_a_non_zero_exit(args: list[str], message: str, tmp_path: Path) -> None:
