@@ -39,8 +39,29 @@ def create_battle(bots: Sequence[BotSpec], settings: BattleSettings | None = Non
     >>> results = create_battle(["SpinBot", "Walls"], BattleSettings(num_rounds=3), seed=1).run()  # doctest: +SKIP
     >>> print(results.table())                                                                     # doctest: +SKIP
     """
-    return Battle(settings or BattleSettings(), make_controllers(bots, seed), seed=seed, positions=positions,
-                  data_dir=data_dir, obstacles=obstacles)
+    settings = settings or BattleSettings()
+    if positions is not None:
+        check_positions(positions, len(bots), settings.width, settings.height)
+    return Battle(settings, make_controllers(bots, seed), seed=seed, positions=positions, data_dir=data_dir,
+                  obstacles=obstacles)
+
+
+def check_positions(positions: Sequence[InitialPosition | None], bots: int, width: float, height: float) -> None:
+    """Refuse fixed starts that do not fit the battle: one per bot, each tank wholly on the field."""
+    if len(positions) != bots:
+        raise ValueError(f"{len(positions)} position(s) for {bots} bot(s): give one per bot, in the bots' order "
+                         "('(?,?,?)' for a random one)")
+    half = 18.0  # half a tank: its centre must keep the whole box on the field
+    for i, position in enumerate(positions, 1):
+        if position is None:
+            continue
+        x, y, heading = position
+        for name, value, low, high in (("x", x, half, width - half), ("y", y, half, height - half)):
+            if value is not None and not low <= value <= high:
+                raise ValueError(f"position {i}: {name} = {value:g} puts the tank off the {width:g}x{height:g} "
+                                 f"field ({name} runs from {low:g} to {high:g})")
+        if heading is not None and not np.isfinite(heading):
+            raise ValueError(f"position {i}: the heading must be a number of degrees, not {heading:g}")
 
 
 def parse_positions(text: str) -> list[InitialPosition]:
@@ -59,8 +80,11 @@ def parse_positions(text: str) -> list[InitialPosition]:
                 values.append(None)
                 continue
             try:
-                values.append(float(part))
+                value = float(part)
             except ValueError:
                 raise ValueError(f"{part!r} in {text!r} is not a number or '?'") from None
+            if not np.isfinite(value):
+                raise ValueError(f"{part!r} in {text!r} is not a finite number or '?'")
+            values.append(value)
         positions.append((values[0], values[1], values[2]))
     return positions

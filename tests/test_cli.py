@@ -51,6 +51,11 @@ def test_bad_input_gets_a_message_and_a_non_zero_exit():
         ("battle", "SpinBot", "Walls", "--rounds", "0"): "at least one round",
         ("battle", "SpinBot", "Walls", "--width", "300"): "width must be between 400 and 5000",
         ("battle", "SpinBot", "Walls", "--positions", "(1,2)"): "a position is (x,y,heading)",
+        ("battle", "SpinBot", "Walls", "--positions", "(nan,100,0),(?,?,?)"): "is not a finite number",
+        ("battle", "SpinBot", "Walls", "--positions", "(100,100,0)"): "1 position(s) for 2 bot(s)",
+        ("battle", "SpinBot", "Walls", "--positions", "(100,100,0),(?,?,?),(?,?,?)"): "3 position(s) for 2",
+        ("battle", "SpinBot", "Walls", "--positions", "(900,100,0),(?,?,?)"): "x = 900 puts the tank off",
+        ("battle", "SpinBot", "Walls", "--positions", "(100,5,0),(?,?,?)"): "y runs from 18 to 582",
     }
     for args, message in cases.items():
         result = runner.invoke(app, list(args))
