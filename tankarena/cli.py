@@ -21,6 +21,14 @@ def fail(message: str, code: int = 2) -> NoReturn:
     raise typer.Exit(code)
 
 
+def check_output_path(option: str, path: Path) -> None:
+    """Refuse, before any work, an output file whose folder does not exist or that names a folder."""
+    if not path.parent.is_dir():
+        fail(f"{option} {path}: the folder {path.parent} does not exist")
+    if path.is_dir():
+        fail(f"{option} {path} is a folder; name a file")
+
+
 @app.command()
 def battle(
     bots: Annotated[list[str], typer.Argument(help="Bots: a built-in name, path/to/file.py:Class or module:Class.")],
@@ -49,6 +57,9 @@ def battle(
 
     if len(bots) < 1:
         fail("name at least one bot, e.g. 'tankarena battle SpinBot Walls'")
+    for option, path in (("--results", results), ("--record", record)):
+        if path is not None:
+            check_output_path(option, path)
     try:
         settings = BattleSettings(width=width, height=height, num_rounds=rounds, gun_cooling_rate=gun_cooling_rate,
                                   inactivity_time=inactivity_time, hide_enemy_names=hide_enemy_names,

@@ -78,6 +78,14 @@ def _sizes(text: str) -> tuple[int, ...]:
     return ()
 
 
+def _check_outputs(*paths: Path | None) -> None:
+    from tankarena.cli import check_output_path
+
+    for path in paths:
+        if path is not None:
+            check_output_path("--out" if path is paths[0] else "output", path)
+
+
 def _check_opponent(opponent: str) -> None:
     from bots.loader import BotLoadError, load_bot_class
 
@@ -185,6 +193,7 @@ def train_lut(
     from brains.train import Exploration, TrainSettings
     from brains.train import train_lut as run
 
+    _check_outputs(out, metrics)
     _check_opponent(opponent)
     metrics = metrics or out.with_suffix(".csv")
     try:
@@ -267,6 +276,7 @@ def train_nn(
     from brains.train import train_nn as run
 
     torch.set_num_threads(1)  # the nets are tiny: one thread is faster, and the machine is shared
+    _check_outputs(out, metrics, cv_table)
     _check_opponent(opponent)
     metrics = metrics or out.with_suffix(".csv")
     cv_table = cv_table or out.with_suffix(".cv.csv")

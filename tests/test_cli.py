@@ -56,6 +56,8 @@ def test_bad_input_gets_a_message_and_a_non_zero_exit():
         ("battle", "SpinBot", "Walls", "--positions", "(100,100,0),(?,?,?),(?,?,?)"): "3 position(s) for 2",
         ("battle", "SpinBot", "Walls", "--positions", "(900,100,0),(?,?,?)"): "x = 900 puts the tank off",
         ("battle", "SpinBot", "Walls", "--positions", "(100,5,0),(?,?,?)"): "y runs from 18 to 582",
+        ("battle", "SpinBot", "Walls", "--results", "/no/such/folder/r.txt"): "the folder /no/such/folder does not",
+        ("train", "lut", "--out", "/no/such/folder/t.npz"): "the folder /no/such/folder does not exist",
     }
     for args, message in cases.items():
         result = runner.invoke(app, list(args))
