@@ -79,14 +79,6 @@ class PilotSettings:
         weights, energy = REWARD_PRESETS[rewards]
         return cls(rewards=weights, energy_reward=energy, **settings)  # type: ignore[arg-type]
 
-    @property
-    def reward_name(self) -> str:
-        """The preset these rewards are (``seed``, ``winning``) or ``custom``."""
-        for name, (weights, energy) in REWARD_PRESETS.items():
-            if (weights, energy) == (self.rewards, self.energy_reward):
-                return name
-        return "custom"
-
     def to_dict(self) -> dict:
         """A JSON-able form, saved with every trained brain so that it plays as it was trained."""
         return {"turns_per_action": self.turns_per_action, "rewards": asdict(self.rewards),
