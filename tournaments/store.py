@@ -12,6 +12,7 @@ import contextlib
 import fcntl
 import json
 import os
+import tempfile
 from collections.abc import Iterator
 from pathlib import Path
 
@@ -42,10 +43,15 @@ class ResultStore:
     @classmethod
     def create(cls, directory: Path, config: TournamentConfig) -> ResultStore:
         """A new results directory for ``config``; refuses one that already holds a tournament."""
+        if directory.exists() and not directory.is_dir():
+            raise StoreError(f"{directory} is a file, not a folder: choose another --out")
         if (directory / CONFIG_FILE).exists():
             raise StoreError(f"{directory} already holds a tournament: add --resume to finish it, "
                              f"or choose another --out")
-        directory.mkdir(parents=True, exist_ok=True)
+        try:
+            directory.mkdir(parents=True, exist_ok=True)
+        except OSError as exc:
+            raise StoreError(f"cannot make the folder {directory}: {exc.strerror}") from None
         write_atomically(directory / CONFIG_FILE, json.dumps(config.to_dict(), indent=2) + "\n")
         return cls(directory, config)
 
@@ -67,15 +73,23 @@ class ResultStore:
     @contextlib.contextmanager
     def lock(self) -> Iterator[None]:
         """Hold the directory for writing; a second tournament on the same directory is refused."""
-        with open(self.directory / LOCK_FILE, "w") as handle:
+        path = self.directory / LOCK_FILE
+        try:  # never through a symbolic link, and never truncating: the lock file holds nothing
+            fd = os.open(path, os.O_RDWR | os.O_CREAT | os.O_NOFOLLOW, 0o644)
+        except OSError as exc:
+            raise StoreError(f"cannot use {path} as the tournament's lock ({exc.strerror}); remove it if it is "
+                             "a link") from None
+        try:
             try:
-                fcntl.flock(handle, fcntl.LOCK_EX | fcntl.LOCK_NB)
+                fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
             except BlockingIOError:
                 raise StoreError(f"another tournament is writing to {self.directory}") from None
             try:
                 yield
             finally:
-                fcntl.flock(handle, fcntl.LOCK_UN)
+                fcntl.flock(fd, fcntl.LOCK_UN)
+        finally:
+            os.close(fd)
 
     def repair(self) -> int:
         """Cut off a torn last line (from a kill mid-write); returns the bytes dropped."""
@@ -102,7 +116,7 @@ class ResultStore:
     def append(self, record: MatchRecord) -> None:
         """Add one match's line, durably, before the match counts as done."""
         line = (json.dumps(record.to_json(), separators=(",", ":")) + "\n").encode()
-        fd = os.open(self.matches_path, os.O_WRONLY | os.O_APPEND | os.O_CREAT, 0o644)
+        fd = os.open(self.matches_path, os.O_WRONLY | os.O_APPEND | os.O_CREAT | os.O_NOFOLLOW, 0o644)
         try:
             written = os.write(fd, line)
             while written < len(line):
@@ -147,12 +161,19 @@ class ResultStore:
 
 def write_atomically(path: Path, content: str | bytes) -> None:
     """Write ``content`` so that ``path`` is either its old self, or complete: never half written."""
-    temporary = path.with_name(f".{path.name}.tmp")
-    with open(temporary, "wb") as handle:
-        handle.write(content.encode() if isinstance(content, str) else content)
-        handle.flush()
-        os.fsync(handle.fileno())
-    os.replace(temporary, path)
+    # a new file of a random name (O_EXCL): never through a link planted in the folder, never shared by two
+    # writers at once
+    fd, temporary = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        with open(fd, "wb") as handle:
+            handle.write(content.encode() if isinstance(content, str) else content)
+            handle.flush()
+            os.fsync(handle.fileno())
+        os.replace(temporary, path)
+    except BaseException:
+        with contextlib.suppress(OSError):
+            os.unlink(temporary)
+        raise
     directory = os.open(path.parent, os.O_RDONLY)
     try:
         os.fsync(directory)

@@ -54,3 +54,25 @@ def test_only_one_writer_at_a_time(tmp_path: Path) -> None:
     second = ResultStore.open(tmp_path)
     with store.lock(), pytest.raises(StoreError, match="another tournament"), second.lock():
         pass
+
+
+def test_links_planted_in_the_results_folder_never_reach_their_targets(tmp_path: Path) -> None:
+    from tournaments.store import LOCK_FILE, write_atomically
+
+    victim = tmp_path / "precious.txt"
+    victim.write_text("keep me")
+    out = tmp_path / "out"
+    store = ResultStore.create(out, CONFIG)
+    (out / LOCK_FILE).symlink_to(victim)
+    with pytest.raises(StoreError, match="cannot use .* as the tournament's lock"), store.lock():
+        pass
+    (out / ".summary.json.tmp").symlink_to(victim)  # where an older version wrote its temporary file
+    write_atomically(out / "summary.json", "{}")
+    assert victim.read_text() == "keep me" and (out / "summary.json").read_text() == "{}"
+    assert not [p for p in out.iterdir() if p.name.startswith(".summary.json.") and not p.is_symlink()]
+
+
+def test_an_out_that_is_a_file_is_refused(tmp_path: Path) -> None:
+    (tmp_path / "file").write_text("x")
+    with pytest.raises(StoreError, match="is a file, not a folder"):
+        ResultStore.create(tmp_path / "file", CONFIG)
