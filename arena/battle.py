@@ -406,7 +406,7 @@ class Battle:
         if n < 2:
             return out
         if self._uniform_pos + n > len(self._uniforms):
-            self._uniforms = self.rng.random(1024).tolist()
+            self._uniforms = self.rng.random(max(1024, n)).tolist()  # more than 1,024 bullets can be in flight
             self._uniform_pos = 0
         uniforms, pos = self._uniforms, self._uniform_pos
         for i in range(n - 1, 0, -1):

@@ -285,3 +285,24 @@ def test_the_victory_lap_can_be_skipped_for_training():
     assert full.robots == short.robots  # the same scores and placings
     with pytest.raises(ValueError, match="victory lap"):
         BattleSettings(victory_lap_turns=200)
+
+
+class _Spray(AdvancedRobot):
+    """Fires the weakest bullet every turn its gun allows, sweeping the gun."""
+
+    def run(self) -> None:
+        while True:
+            self.set_turn_gun_right(7)
+            self.set_fire(0.1)
+            self.execute()
+
+
+def test_more_than_1024_bullets_in_flight_are_handled():
+    settings = BattleSettings(width=5000, height=5000, num_rounds=1, gun_cooling_rate=10.0, turn_time_limit=None,
+                              max_turns_per_round=40)
+    battle = create_battle([_Spray] * 30, settings, seed=5)
+    in_flight: list[int] = []
+    battle.add_observer(lambda snapshot: in_flight.append(len(snapshot.bullets)))
+    results = battle.run()
+    assert not results.faults and results.rounds[0].turns == 40
+    assert max(in_flight) > 1024
