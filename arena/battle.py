@@ -104,8 +104,12 @@ class BattleSettings:
         if not 0 <= self.victory_lap_turns <= rules.TURNS_AFTER_ROUND_END:
             raise ValueError(f"the victory lap must be 0 to {rules.TURNS_AFTER_ROUND_END} turns, "
                              f"not {self.victory_lap_turns}")
-        if self.turn_time_limit is not None and not self.turn_time_limit > 0:
-            raise ValueError(f"the turn time limit must be positive, not {self.turn_time_limit}")
+        if self.turn_time_limit is not None and not (self.turn_time_limit > 0 and math.isfinite(self.turn_time_limit)):
+            raise ValueError(f"the turn time limit must be a positive number of seconds, not {self.turn_time_limit}")
+        if not (self.hang_timeout > 0 and math.isfinite(self.hang_timeout)):
+            raise ValueError(f"the hang timeout must be a positive number of seconds, not {self.hang_timeout}")
+        if self.max_turns_per_round is not None and self.max_turns_per_round < 1:
+            raise ValueError(f"a round needs at least one turn, not max_turns_per_round={self.max_turns_per_round}")
 
 
 @dataclass(frozen=True, slots=True)

@@ -234,6 +234,13 @@ def test_bad_settings_are_refused_with_a_message():
         BattleSettings(num_rounds=0)
     with pytest.raises(ValueError, match="at least one robot"):
         Battle(BattleSettings(), [])
+    for bad in (float("nan"), -1.0, 0.0, float("inf")):
+        with pytest.raises(ValueError, match="hang timeout must be a positive number"):
+            BattleSettings(hang_timeout=bad)
+        with pytest.raises(ValueError, match="turn time limit must be a positive number"):
+            BattleSettings(turn_time_limit=bad)
+    with pytest.raises(ValueError, match="at least one turn"):
+        BattleSettings(max_turns_per_round=0)
 
 
 def test_melee_of_five_gives_placements_and_survival():
