@@ -427,8 +427,8 @@ def _write_report(directory: Path, rows: list, brains: list, opponent: str, roun
     return write_report(directory, f"Learning bots against {opponent}", rows, histories, command, notes)
 
 
-SCALES = {"seed": {}, "quick": {"seeds": (1, 2, 3, 4, 5), "lut_rounds": 10_000, "nn_rounds": 10_000,
-                                "checkpoint_every": 2_500, "seed_reward_rounds": 10_000}}
+SCALES = {"seed": {}, "quick": {"lut_rounds": 10_000, "nn_rounds": 10_000, "checkpoint_every": 2_500,
+                                "seed_reward_rounds": 10_000}}
 """Study sizes: ``seed`` is the seed study's (LUT 100,000 rounds, NN 150,000, per seed); ``quick`` a tenth or less."""
 
 
@@ -473,7 +473,6 @@ def study(
     given = {"lut_rounds": lut_rounds, "nn_rounds": nn_rounds, "checkpoint_every": checkpoint_every,
              "seed_reward_rounds": seed_reward_rounds}
     sizes = {**SCALES[scale], **{k: v for k, v in given.items() if v is not None}}
-    sizes.pop("seeds", None)
     try:
         config = StudyConfig(opponent=opponent, seeds=tuple(range(1, seeds + 1)), final_rounds=final_rounds,
                              general_rounds=general_rounds, gun=gun, fixed_power=power, rewards=rewards,
