@@ -374,8 +374,10 @@ def _check_config(out: Path, config: StudyConfig) -> None:
 
 
 def run_study(config: StudyConfig, out: Path, workers: int = 2,
-              on_progress: Callable[[int, int], None] | None = None) -> StudyRun:
-    """Run (or resume) every job of ``config`` in ``out``; ``on_progress(done, total)`` as rounds are played."""
+              on_progress: Callable[[int, int], None] | None = None,
+              on_failure: Callable[[str, str], None] | None = None) -> StudyRun:
+    """Run (or resume) every job of ``config`` in ``out``; ``on_progress(done, total)`` as rounds are played,
+    ``on_failure(job, reason)`` as soon as a job fails (the others go on)."""
     out = Path(out)
     _check_config(out, config)
     jobs = {job.name: job for job in plan(config)}
@@ -415,6 +417,8 @@ def run_study(config: StudyConfig, out: Path, workers: int = 2,
                     run.results[job.name] = future.result()
                 except Exception as exc:  # noqa: BLE001 - one failed job must not stop the others
                     run.failures[job.name] = f"{type(exc).__name__}: {exc}"
+                    if on_failure is not None:
+                        on_failure(job.name, run.failures[job.name])
             if on_progress is not None:
                 on_progress(min(done, total), total)
     run.seconds = time.perf_counter() - started

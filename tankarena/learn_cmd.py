@@ -484,7 +484,8 @@ def study(
     started = time.perf_counter()
     try:
         with _study_progress() as on_progress:
-            run = run_study(config, out, workers, on_progress)
+            run = run_study(config, out, workers, on_progress,
+                            lambda job, why: typer.echo(f"failed: {job}: {why} (the other jobs go on)", err=True))
     except ValueError as exc:
         _fail(str(exc))
     except KeyboardInterrupt:
