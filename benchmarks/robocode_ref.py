@@ -20,7 +20,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-RUN_SCRIPT = Path(os.environ.get("TANKARENA_ROBOCODE_SCRIPT", "/work/shared/robocode/run-robocode.sh"))
+RUN_SCRIPT = Path(os.environ.get("TANKARENA_ROBOCODE_SCRIPT", Path(__file__).with_name("run-robocode.sh")))
+"""The launcher of the real Robocode 1.9.3.9 (docs/robocode.md); TANKARENA_ROBOCODE_SCRIPT names another."""
 
 # Column order of Robocode's results file (`-results`), mapped to our keys.
 RESULT_COLUMNS = (
