@@ -3,7 +3,8 @@
 ``tankarena study`` (and ``python benchmarks/learning_study.py``) call :func:`run_study`. A study is a set of jobs:
 
 - ``lut-S``: a look-up table trained for ``lut_rounds`` rounds from seed ``S``; every ``checkpoint_every`` rounds
-  its greedy policy plays ``checkpoint_rounds`` validation rounds.
+  its greedy policy plays ``checkpoint_rounds`` validation rounds, and the checkpoint with the most validation
+  wins is kept as ``lut-S.best.npz`` (the same selection the network gets).
 - ``nn-S`` (after ``lut-S``): a network pretrained on that table (cross-validated) and refined online for
   ``nn_rounds`` rounds, with the same validation checkpoints, the pretrained network being checkpoint 0. The
   checkpoint with the most validation wins is kept as ``nn-S.best.pt`` (the pretrained one if refinement never
@@ -153,7 +154,7 @@ def plan(config: StudyConfig) -> list[Job]:
     """The jobs of a study, with their dependencies and sizes."""
     general = len(sample_opponents()) * config.general_rounds
     checks = lambda rounds: (rounds // config.checkpoint_every + 1) * config.checkpoint_rounds  # noqa: E731
-    learners = 4 if config.nn_rounds else 1  # LUT, NN pretrained, NN refined (last), NN refined (best)
+    learners = 5 if config.nn_rounds else 2  # LUT (last, best), NN pretrained, NN refined (last, best)
     jobs = []
     for seed in config.seeds:
         jobs.append(Job(f"lut-{seed}", "lut", seed, rounds=config.lut_rounds + checks(config.lut_rounds),
@@ -169,7 +170,8 @@ def plan(config: StudyConfig) -> list[Job]:
         jobs.append(Job(f"lut-seed-rewards-{seed}", "lut", seed, "seed-rewards",
                         rounds=config.seed_reward_rounds + checks(config.seed_reward_rounds), priority=1))
         jobs.append(Job(f"eval-seed-rewards-{seed}", "eval", seed, "seed-rewards",
-                        after=(f"lut-seed-rewards-{seed}",), rounds=config.final_rounds + general, priority=1))
+                        after=(f"lut-seed-rewards-{seed}",), rounds=2 * (config.final_rounds + general),
+                        priority=1))
     extra = config.final_rounds if config.seed_reward_seeds else 0
     for name in BASELINES:
         jobs.append(Job(f"baseline-{name}", "baseline", baseline=name, rounds=config.final_rounds + general + extra))
@@ -179,7 +181,8 @@ def plan(config: StudyConfig) -> list[Job]:
 # --- the jobs, run in worker processes ------------------------------------------------------------------------
 def _paths(out: Path, job: Job) -> dict[str, Path]:
     stem = f"lut-{job.seed}" if job.arm == "main" else f"lut-seed-rewards-{job.seed}"
-    return {"lut": out / f"{stem}.npz", "nn": out / f"nn-{job.seed}.pt", "best": out / f"nn-{job.seed}.best.pt",
+    return {"lut": out / f"{stem}.npz", "lut_best": out / f"{stem}.best.npz",
+            "nn": out / f"nn-{job.seed}.pt", "best": out / f"nn-{job.seed}.best.pt",
             "pretrained": out / f"nn-{job.seed}.pretrained.pt", "lut_checks": out / f"{stem}.checkpoints.json",
             "nn_checks": out / f"nn-{job.seed}.checkpoints.json"}
 
@@ -222,16 +225,21 @@ def _train_lut(job: Job, config: StudyConfig, out: Path, report: Callable[[int],
     rounds = config.lut_rounds if job.arm == "main" else config.seed_reward_rounds
     pilot = _arm_pilot(job, config)
     checks = _Checkpoints(paths["lut_checks"], config, pilot, rounds, report)
-    checks(LookupTableBrain(STUDY_LAYOUT, 4))  # round 0: the all-zero table
+
+    def checkpoint(brain: Brain) -> None:
+        if checks(brain):
+            brain.save(paths["lut_best"])
+
+    checkpoint(LookupTableBrain(STUDY_LAYOUT, 4))  # round 0: the all-zero table
     settings = TrainSettings(config.opponent, rounds, job.seed, Exploration(*config.lut_exploration), pilot,
                              config.max_turns, checkpoint_every=_save_every(config))
     started = time.perf_counter()
     table = train_lut(settings, paths["lut"], TabularSettings(learning_rate=config.learning_rate,
                                                               discount=config.discount),
                       metrics=paths["lut"].with_suffix(".csv"), resume=True, on_round=lambda _row: report(1),
-                      on_checkpoint=checks)
-    return {"checkpoints": checks.rows, "seconds": time.perf_counter() - started,
-            "states_visited": table.states_visited}
+                      on_checkpoint=checkpoint)
+    return {"checkpoints": checks.rows, "best_round": checks.best["round"] if checks.best else 0,
+            "seconds": time.perf_counter() - started, "states_visited": table.states_visited}
 
 
 def _save_every(config: StudyConfig) -> int:
@@ -297,7 +305,8 @@ def _eval(job: Job, config: StudyConfig, out: Path, report: Callable[[int], None
 
     paths = _paths(out, job)
     pilot = _arm_pilot(job, config)
-    results = {"lut": _evaluate_all(LookupTableBrain.load(paths["lut"]), "LUT", config, pilot, report)}
+    results = {key: _evaluate_all(LookupTableBrain.load(paths[key]), "LUT", config, pilot, report)
+               for key in ("lut", "lut_best")}
     if job.arm == "main" and config.nn_rounds:
         from brains.nn import QNetworkBrain
 
@@ -435,13 +444,14 @@ def _log_run(out: Path, run: StudyRun, workers: int, jobs: list[str]) -> None:
     path.write_text(json.dumps(runs, indent=1))
 
 
-def study_seconds(out: Path) -> tuple[float, int] | None:
-    """Wall seconds of every run of the study in ``out`` and the number of runs (None if none was logged)."""
+def study_seconds(out: Path) -> tuple[float, int, int] | None:
+    """Wall seconds of every logged run of the study in ``out`` that did work, how many runs, and how many jobs
+    they finished (None if no run was logged)."""
     path = Path(out) / "runs.json"
     if not path.is_file():
         return None
     runs = [r for r in json.loads(path.read_text()) if r["jobs"]]
-    return sum(r["seconds"] for r in runs), len(runs)
+    return sum(r["seconds"] for r in runs), len(runs), sum(len(r["jobs"]) for r in runs)
 
 
 def default_workers() -> int:

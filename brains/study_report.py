@@ -21,8 +21,8 @@ from brains.report import read_metrics
 from brains.study import StudyConfig, load_results, sample_opponents, study_seconds
 from tournaments.stats import wilson_interval
 
-LEARNERS = {"lut": "LUT", "nn_pretrained": "NN pretrained", "nn_refined": "NN refined (last)",
-            "nn_best": "NN refined (best checkpoint)"}
+LEARNERS = {"lut": "LUT (last)", "lut_best": "LUT (best checkpoint)", "nn_pretrained": "NN pretrained",
+            "nn_refined": "NN refined (last)", "nn_best": "NN refined (best checkpoint)"}
 """The learners of a study, by their key in an ``eval-S`` result."""
 
 _T975 = {1: 12.706, 2: 4.303, 3: 3.182, 4: 2.776, 5: 2.571, 6: 2.447, 7: 2.365, 8: 2.306, 9: 2.262, 10: 2.228}
@@ -88,17 +88,21 @@ def _fmt_gap(d: tuple[float, float, float]) -> str:
 
 
 def _timing(out: Path) -> str:
-    """How long the study took, from its run log (or, for a study run before there was one, from the span
-    between its settings file and its last result)."""
-    logged = study_seconds(out)
-    if logged is not None:
-        seconds, runs = logged
-        return f"{seconds / 60:.1f} min wall" + (f" over {runs} runs (resumed)" if runs > 1 else "")
+    """How long the study took: the wall time its runs logged, and, when an earlier run left results but no log,
+    the span from its settings file to its last result."""
     files = sorted((Path(out) / "results").glob("*.json"), key=lambda p: p.stat().st_mtime)
     if not files:
         return "no finished job yet"
-    span = files[-1].stat().st_mtime - (Path(out) / "study.json").stat().st_mtime
-    return f"{span / 60:.1f} min wall (from the times of its settings file and its last result)"
+    span = (files[-1].stat().st_mtime - (Path(out) / "study.json").stat().st_mtime) / 60
+    logged = study_seconds(out)
+    if logged is None:
+        return f"{span:.1f} min wall (from the times of its settings file and its last result)"
+    seconds, runs, jobs = logged
+    text = f"{seconds / 60:.1f} min wall" + (f" over {runs} runs (resumed)" if runs > 1 else "")
+    if jobs < len(files):
+        text += (f"; {len(files) - jobs} of its jobs ran in an earlier run that kept no log: {span:.1f} min from "
+                 "its settings file to its last result, pauses included")
+    return text
 
 
 def write_study_report(directory: Path, out: Path, command: str) -> Path:
@@ -148,15 +152,20 @@ def write_study_report(directory: Path, out: Path, command: str) -> Path:
             d = difference(rate, base_rates[best_name])
             word = "beats" if d[1] > 0 else "loses to" if d[2] < 0 else "does not separate from"
             verdicts.append(f"- {LEARNERS[key]} {word} the best baseline ({best_name}): {_fmt_gap(d)}.")
-    if "lut" in pooled and "nn_best" in pooled:
-        d = difference(pooled["nn_best"], pooled["lut"])
-        word = "beats" if d[1] > 0 else "loses to" if d[2] < 0 else "does not separate from"
-        verdicts.append(f"- NN refined (best checkpoint) {word} the LUT: {_fmt_gap(d)}.")
+    for nn_key, lut_key in (("nn_refined", "lut"), ("nn_best", "lut_best")):
+        if nn_key in pooled and lut_key in pooled:
+            d = difference(pooled[nn_key], pooled[lut_key])
+            word = "beats" if d[1] > 0 else "loses to" if d[2] < 0 else "does not separate from"
+            verdicts.append(f"- {LEARNERS[nn_key]} {word} {LEARNERS[lut_key]}: {_fmt_gap(d)}.")
     if "nn_pretrained" in pooled and "nn_refined" in pooled:
         d = difference(pooled["nn_refined"], pooled["nn_pretrained"])
-        verdicts.append(f"- Online refinement, last network against the pretrained one: {_fmt_gap(d)}; "
-                        "the best checkpoint is the pretrained network whenever refinement never beat it on "
-                        "validation.")
+        verdicts.append(f"- Online refinement, last network against the pretrained one: {_fmt_gap(d)}.")
+    if "nn_pretrained" in learners and "nn_best" in learners:
+        pairs = list(zip(learners["nn_pretrained"], learners["nn_best"], strict=True))
+        kept = sum(best["wins"] >= pre["wins"] for pre, best in pairs)
+        verdicts.append(f"- The best checkpoint (chosen on validation rounds; the pretrained network is checkpoint 0) "
+                        f"wins at least as many test rounds as the pretrained network in {kept} of {len(pairs)} "
+                        "seeds.")
     lines += verdicts + [""]
 
     # --- baselines -----------------------------------------------------------------------------------------
@@ -173,7 +182,7 @@ def write_study_report(directory: Path, out: Path, command: str) -> Path:
 
     # --- what the seed's rewards teach ---------------------------------------------------------------------
     seed_arm = [results[f"eval-seed-rewards-{s}"]["lut"] for s in config.seed_reward_seeds
-                if f"eval-seed-rewards-{s}" in results]
+                if f"eval-seed-rewards-{s}" in results]  # the last table: the reward-optimal policy it learned
     if seed_arm:
         rate = _pool(seed_arm)
         reward = float(np.mean([r["reward"] for r in seed_arm]))

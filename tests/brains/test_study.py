@@ -37,7 +37,10 @@ def test_every_job_runs_and_the_report_has_every_part(tiny_study) -> None:
     best = next(row for row in nn["checkpoints"] if row["round"] == nn["best_round"])
     assert best["wins"] >= nn["checkpoints"][0]["wins"]  # never worse than pretraining on validation
     evaluation = run.results["eval-1"]
-    assert set(evaluation) == {"lut", "nn_pretrained", "nn_refined", "nn_best"}
+    assert set(evaluation) == {"lut", "lut_best", "nn_pretrained", "nn_refined", "nn_best"}
+    lut_best = next(row for row in lut if row["round"] == run.results["lut-1"]["best_round"])
+    assert lut_best["wins"] == max(row["wins"] for row in lut)
+    assert (out / "lut-1.best.npz").is_file()
     assert evaluation["lut"]["rounds"] == 4 and len(evaluation["lut"]["general"]) == 13
 
     from brains.study_report import write_study_report
