@@ -206,6 +206,8 @@ class _Checkpoints:
             return False
         result = evaluate(brain, self.config.opponent, self.config.checkpoint_rounds, VALIDATION_SEED,
                           pilot=self.pilot)
+        if result.faults:
+            raise RuntimeError(f"validation at round {done}: the engine stopped {', '.join(result.faults[:3])}")
         self.report(self.config.checkpoint_rounds)
         row = {"round": done, "wins": result.wins, "rounds": result.rounds, "reward": result.mean_reward}
         self.rows.append(row)
@@ -292,7 +294,11 @@ def _evaluate_all(brain: Brain, name: str, config: StudyConfig, pilot: PilotSett
     for bot, rounds, seed in battles:
         if isinstance(brain, RandomBrain):
             brain.rng = np.random.default_rng([seed, 1])
-        results.append(evaluate(brain, bot, rounds, seed, name=name, pilot=pilot))
+        result = evaluate(brain, bot, rounds, seed, name=name, pilot=pilot)
+        if result.faults:  # a stopped bot changes the rounds: the figures would depend on the machine
+            raise RuntimeError(f"{name} against {bot}: the engine stopped {', '.join(result.faults[:3])}; "
+                               "run the study again (its finished jobs are kept)")
+        results.append(result)
         report(rounds)
     main = results[0]
     return {"wins": main.wins, "rounds": main.rounds, "reward": main.mean_reward, "turns": main.mean_turns,

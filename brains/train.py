@@ -45,6 +45,12 @@ DEFAULT_PAIR = (STUDY_LAYOUT.index(np.array([0.45, 0.55, 100.0, 3.5])), 1)
 circling anticlockwise: the most updated pair of a 20,000-round table against SmoothSpinBot (3,141 updates)."""
 
 
+HANG_TIMEOUT = 30.0
+"""Seconds a bot may take over one turn in training and evaluation battles before the watchdog stops it. The
+engine's default (1 s) catches a hung bot sooner, but on a machine busy enough to stall a process for a second it
+can stop a sound bot, and then the same seed gives another round."""
+
+
 @dataclass(frozen=True, slots=True)
 class Exploration:
     """Epsilon-greedy: linear from ``start`` to ``end`` over the first ``decay_fraction`` of the rounds."""
@@ -101,8 +107,9 @@ def _battle(controller: BrainController, opponent: Opponent, rounds: int, seed: 
             max_turns: int | None) -> Battle:
     # No victory lap: the round is decided when the loser dies, and the 150 turns Robocode plays after that
     # (about half of a round's turns) teach nothing and change no winner.
+    # No turn time limit and a generous hang watchdog: a busy machine must not stop a bot and change a round.
     settings = BattleSettings(num_rounds=rounds, turn_time_limit=None, max_turns_per_round=max_turns,
-                              victory_lap_turns=0)
+                              victory_lap_turns=0, hang_timeout=HANG_TIMEOUT)
     return Battle(settings, [controller, *make_controllers([opponent], seed=seed)], seed=seed)
 
 
@@ -266,6 +273,8 @@ class Evaluation:
     mean_reward: float
     mean_turns: float
     seconds: float
+    faults: tuple[str, ...] = ()
+    """Bots the engine stopped (an exception or the hang watchdog), as ``name: reason in round R``."""
 
     @property
     def win_rate(self) -> float:
@@ -299,5 +308,6 @@ def evaluate(brain: Brain, opponent: Opponent, rounds: int, seed: int, name: str
     started = time.perf_counter()
     battle = _battle(controller, opponent, rounds, seed, max_turns_per_round)
     results = battle.run(on_round=finish_round)
-    return Evaluation(controller.name, rounds, wins, float(np.mean(rewards)),
-                      results.total_turns / rounds, time.perf_counter() - started)
+    return Evaluation(controller.name, rounds, wins, float(np.mean(rewards)), results.total_turns / rounds,
+                      time.perf_counter() - started,
+                      tuple(f"{f.name}: {f.reason} in round {f.round + 1}" for f in battle.faults))

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import re
+
 import numpy as np
 import pytest
 
@@ -91,4 +93,5 @@ except ModuleNotFoundError as exc:
     result = subprocess.run([sys.executable, "-W", "ignore", "-c", code], capture_output=True, text=True)
     assert result.returncode == 0, result.stderr
     assert "lut:t" in result.stdout
-    assert "the environments need gymnasium: pip install 'tankarena[rl]'" in result.stdout
+    # whichever of the two the (compiled or source) environment module imports first
+    assert re.search(r"the environments need (gymnasium|pettingzoo): pip install 'tankarena\[rl\]'", result.stdout)
