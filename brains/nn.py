@@ -4,9 +4,10 @@ By default it is the study's: one hidden layer, the bipolar sigmoid, SGD with mo
 transition. The study's own ideas for doing better are options: deeper nets, other activations, Adam,
 experience replay, a target network, one output per action or one net per action.
 
-Online, the network plays and learns thousands of times per round, one tiny batch at a time, where torch's
-fixed cost per call (about 1 ms for one replay update of a 17-unit net) would dwarf the arithmetic.
-:class:`NumpyTwin` does those steps in numpy on the same float32 weights (about 25x faster): forward, the
+Online, the network plays and learns dozens of times per round, one tiny batch at a time, where torch's fixed
+cost per call dwarfs the arithmetic of a 17-unit net.
+:class:`NumpyTwin` does those steps in numpy on the same float32 weights (a replay update measured 188 us against
+torch's 1,102 us, on a loaded machine): forward, the
 gradient of the same loss, and ``torch.optim.SGD``'s momentum rule, step for step (a test holds the two paths to
 each other). The torch module stays the model: pretraining fits it, files hold its ``state_dict``, and the
 twin's weights are written back before every save. Adam and the ``net-per-action`` head run on torch.

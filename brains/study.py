@@ -170,8 +170,7 @@ def plan(config: StudyConfig) -> list[Job]:
         jobs.append(Job(f"lut-seed-rewards-{seed}", "lut", seed, "seed-rewards",
                         rounds=config.seed_reward_rounds + checks(config.seed_reward_rounds), priority=1))
         jobs.append(Job(f"eval-seed-rewards-{seed}", "eval", seed, "seed-rewards",
-                        after=(f"lut-seed-rewards-{seed}",), rounds=2 * (config.final_rounds + general),
-                        priority=1))
+                        after=(f"lut-seed-rewards-{seed}",), rounds=config.final_rounds + general, priority=1))
     extra = config.final_rounds if config.seed_reward_seeds else 0
     for name in BASELINES:
         jobs.append(Job(f"baseline-{name}", "baseline", baseline=name, rounds=config.final_rounds + general + extra))
@@ -311,8 +310,8 @@ def _eval(job: Job, config: StudyConfig, out: Path, report: Callable[[int], None
 
     paths = _paths(out, job)
     pilot = _arm_pilot(job, config)
-    results = {key: _evaluate_all(LookupTableBrain.load(paths[key]), "LUT", config, pilot, report)
-               for key in ("lut", "lut_best")}
+    keys = ("lut", "lut_best") if job.arm == "main" else ("lut",)  # the seed-reward arm: what its rewards taught
+    results = {key: _evaluate_all(LookupTableBrain.load(paths[key]), "LUT", config, pilot, report) for key in keys}
     if job.arm == "main" and config.nn_rounds:
         from brains.nn import QNetworkBrain
 

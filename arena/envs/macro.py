@@ -1,6 +1,7 @@
 """The seed study's macro actions, radar lock, gun rule and state quantisation, as pure functions.
 
-``shared/seeds/003_*.txt``: the learner only chooses how to move (four macro actions); the radar stays locked
+The seed study ("Reinforcement Learning with Functional Approximation Using a Neural Network"): the learner
+only chooses how to move (four macro actions); the radar stays locked
 on the enemy and one fixed gun rule aims and fires, the same for every learner, so comparing learners compares
 movement policies. The Gymnasium/PettingZoo environments (``action_mode="discrete"``) and the learners in
 ``brains/`` drive their tanks through :func:`orders`. Angles are Robocode's: radians, 0 = north, clockwise;
