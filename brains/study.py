@@ -187,22 +187,24 @@ def _paths(out: Path, job: Job) -> dict[str, Path]:
 
 
 class _Checkpoints:
-    """Validation rounds at each checkpoint, kept in a JSON file so that a resumed run keeps them."""
+    """Validation rounds at each checkpoint, kept in a JSON file so that a resumed run keeps them; the brain with
+    the most validation wins so far is saved at ``best_path``."""
 
-    def __init__(self, path: Path, config: StudyConfig, pilot: PilotSettings, last: int,
+    def __init__(self, path: Path, best_path: Path, config: StudyConfig, pilot: PilotSettings, last: int,
                  report: Callable[[int], None]) -> None:
-        self.path, self.config, self.pilot, self.last, self.report = path, config, pilot, last, report
+        self.path, self.best_path, self.config, self.pilot = path, best_path, config, pilot
+        self.last, self.report = last, report
         self.rows: list[dict] = json.loads(path.read_text()) if path.is_file() else []
         self.best: dict | None = max(self.rows, key=lambda r: (r["wins"], -r["round"]), default=None)
 
-    def __call__(self, brain: Brain) -> bool:
+    def __call__(self, brain: Brain) -> None:
         """Validate ``brain`` if it stands at a checkpoint (every ``checkpoint_every`` rounds, round 0 and the
-        last round); whether it is the best so far."""
+        last round), and save it if it is the best so far."""
         from brains.train import evaluate
 
         done = brain.rounds_trained
         if done % self.config.checkpoint_every and done != self.last or any(r["round"] == done for r in self.rows):
-            return False
+            return
         result = evaluate(brain, self.config.opponent, self.config.checkpoint_rounds, VALIDATION_SEED,
                           pilot=self.pilot)
         if result.faults:
@@ -211,10 +213,9 @@ class _Checkpoints:
         row = {"round": done, "wins": result.wins, "rounds": result.rounds, "reward": result.mean_reward}
         self.rows.append(row)
         self.path.write_text(json.dumps(self.rows))
-        better = self.best is None or row["wins"] > self.best["wins"]
-        if better:
+        if self.best is None or row["wins"] > self.best["wins"]:
             self.best = row
-        return better
+            brain.save(self.best_path)
 
 
 def _train_lut(job: Job, config: StudyConfig, out: Path, report: Callable[[int], None]) -> dict:
@@ -225,20 +226,15 @@ def _train_lut(job: Job, config: StudyConfig, out: Path, report: Callable[[int],
     paths = _paths(out, job)
     rounds = config.lut_rounds if job.arm == "main" else config.seed_reward_rounds
     pilot = _arm_pilot(job, config)
-    checks = _Checkpoints(paths["lut_checks"], config, pilot, rounds, report)
-
-    def checkpoint(brain: Brain) -> None:
-        if checks(brain):
-            brain.save(paths["lut_best"])
-
-    checkpoint(LookupTableBrain(STUDY_LAYOUT, 4))  # round 0: the all-zero table
+    checks = _Checkpoints(paths["lut_checks"], paths["lut_best"], config, pilot, rounds, report)
+    checks(LookupTableBrain(STUDY_LAYOUT, 4))  # round 0: the all-zero table
     settings = TrainSettings(config.opponent, rounds, job.seed, Exploration(*config.lut_exploration), pilot,
                              config.max_turns, checkpoint_every=_save_every(config))
     started = time.perf_counter()
     table = train_lut(settings, paths["lut"], TabularSettings(learning_rate=config.learning_rate,
                                                               discount=config.discount),
                       metrics=paths["lut"].with_suffix(".csv"), resume=True, on_round=lambda _row: report(1),
-                      on_checkpoint=checkpoint)
+                      on_checkpoint=checks)
     return {"checkpoints": checks.rows, "best_round": checks.best["round"] if checks.best else 0,
             "seconds": time.perf_counter() - started, "states_visited": table.states_visited}
 
@@ -260,11 +256,7 @@ def _train_nn(job: Job, config: StudyConfig, out: Path, report: Callable[[int], 
 
     torch.set_num_threads(1)  # tiny networks: one thread is fastest, and the other core runs another job
     paths = _paths(out, job)
-    checks = _Checkpoints(paths["nn_checks"], config, config.pilot(), config.nn_rounds, report)
-
-    def checkpoint(brain: Brain) -> None:
-        if checks(brain):
-            brain.save(paths["best"])
+    checks = _Checkpoints(paths["nn_checks"], paths["best"], config, config.pilot(), config.nn_rounds, report)
 
     settings = TrainSettings(config.opponent, config.nn_rounds, job.seed, Exploration(*config.nn_exploration),
                              config.pilot(), config.max_turns, checkpoint_every=_save_every(config))
@@ -272,7 +264,7 @@ def _train_nn(job: Job, config: StudyConfig, out: Path, report: Callable[[int], 
     started = time.perf_counter()
     train_nn(settings, paths["lut"], paths["nn"], net, refine_learning_rate=config.refine_learning_rate,
              metrics=paths["nn"].with_suffix(".csv"), cv_table=paths["nn"].with_suffix(".cv.csv"),
-             resume=True, on_round=lambda _row: report(1), on_checkpoint=checkpoint)
+             resume=True, on_round=lambda _row: report(1), on_checkpoint=checks)
     return {"checkpoints": checks.rows, "best_round": checks.best["round"] if checks.best else 0,
             "seconds": time.perf_counter() - started,
             "pretraining": QNetworkBrain.load(paths["pretrained"]).pretraining}
