@@ -370,6 +370,10 @@ class Battle:
         """The battle's results (after the last round)."""
         self.results = BattleResults(self.settings, self.seed, rank_results([r.stats for r in self.robots]),
                                      list(self.round_results), list(self.faults))
+        for robot in self.robots:
+            close = getattr(robot.controller, "close", None)
+            if close is not None:
+                close()
         return self.results
 
     def snapshot(self) -> TurnSnapshot:
@@ -871,6 +875,7 @@ class Battle:
         """Steps 8-9: publish each robot's status and let it think (random order)."""
         alive = sum(1 for r in self.robots if r.alive)
         robot: _RobotPeer
+        waiting: list[_RobotPeer] = []
         for robot in self._shuffled(self.robots):
             if robot.finished:
                 continue
@@ -888,7 +893,14 @@ class Battle:
             status = self._status(robot, alive)
             events = robot.events
             robot.events = []
-            self._call_controller(robot, robot.controller.think, (status, events), False)
+            begin = getattr(robot.controller, "begin_think", None)
+            if begin is None:
+                self._call_controller(robot, robot.controller.think, (status, events), False)
+            else:  # a bot in another process: every such bot thinks at once, then each answer is collected
+                begin(status, events)
+                waiting.append(robot)
+        for robot in waiting:
+            self._call_controller(robot, robot.controller.end_think, (), False)
 
     def _call_controller(self, robot: _RobotPeer, call: Callable[..., None], args: tuple,
                          first_turn: bool) -> None:

@@ -143,3 +143,7 @@ class Controller(Protocol):
 
     def round_over(self, events: Sequence[Event]) -> None:
         """The round is over (or the robot is halted): deliver final events and stop running robot code."""
+
+    # Optional: a controller whose bot runs elsewhere (``bots.sandbox``) may also have ``begin_think(status,
+    # events)`` and ``end_think()``, which the engine calls instead of ``think`` so that such bots think at the
+    # same time; and ``close()``, which the engine calls when the battle finishes.

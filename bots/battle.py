@@ -9,20 +9,42 @@ import numpy as np
 
 from arena import Battle, BattleSettings, Controller, InitialPosition
 from bots.robot import BotController, Robot
+from bots.sandbox import SandboxedBot
 
-BotSpec = str | type[Robot] | Controller
-"""A bot: a name or path understood by :func:`bots.loader.load_bot_class`, a bot class, or a controller."""
+BotSpec = str | type[Robot] | Controller | SandboxedBot
+"""A bot: a name or path understood by :func:`bots.loader.load_bot_class`, a bot class, a controller, or a
+:class:`bots.sandbox.SandboxedBot` (played in a confined process of its own)."""
 
 
-def make_controllers(bots: Sequence[BotSpec], seed: int | None = None) -> list[Controller]:
-    """One controller per bot; each bot's own random generator is derived from ``seed``."""
+def make_controllers(bots: Sequence[BotSpec], seed: int | None = None, sandbox: bool = False,
+                     hang_timeout: float = 1.0) -> list[Controller]:
+    """One controller per bot; each bot's own random generator is derived from ``seed``.
+
+    With ``sandbox``, bots named by a file or module spec run in a sandbox (``bots.sandbox``); built-in samples
+    and learned bots stay in this process. ``hang_timeout`` is the battle's, for the sandboxed bots.
+    """
     entropy = np.random.SeedSequence(seed).entropy
     controllers: list[Controller] = []
     for spec in bots:
-        if isinstance(spec, str):
+        if isinstance(spec, str) and sandbox:
+            from bots.loader import is_code_spec
+
+            if is_code_spec(spec):
+                spec = SandboxedBot(spec)
+        if isinstance(spec, SandboxedBot):
+            try:
+                controllers.append(spec.controller(entropy, hang_timeout))
+            except BaseException:
+                _close(controllers)
+                raise
+        elif isinstance(spec, str):
             from bots.loader import load_bot_class
 
-            controllers.append(BotController(load_bot_class(spec), entropy=entropy))
+            try:
+                controllers.append(BotController(load_bot_class(spec), entropy=entropy))
+            except BaseException:
+                _close(controllers)
+                raise
         elif isinstance(spec, type) and issubclass(spec, Robot):
             controllers.append(BotController(spec, entropy=entropy))
         else:
@@ -30,11 +52,20 @@ def make_controllers(bots: Sequence[BotSpec], seed: int | None = None) -> list[C
     return controllers
 
 
+def _close(controllers: Sequence[Controller]) -> None:
+    """End the processes of the sandboxed bots already made when a later bot fails to load."""
+    for controller in controllers:
+        close = getattr(controller, "close", None)
+        if close is not None:
+            close()
+
+
 def create_battle(bots: Sequence[BotSpec], settings: BattleSettings | None = None, seed: int | None = None,
                   positions: Sequence[InitialPosition | None] | None = None,
                   data_dir: Path | None = None,
-                  obstacles: Sequence[Sequence[tuple[float, float]]] | None = None) -> Battle:
-    """A ready-to-run battle between ``bots``.
+                  obstacles: Sequence[Sequence[tuple[float, float]]] | None = None,
+                  sandbox: bool = False) -> Battle:
+    """A ready-to-run battle between ``bots``; ``sandbox`` plays file and module bots in sandboxes.
 
     >>> results = create_battle(["SpinBot", "Walls"], BattleSettings(num_rounds=3), seed=1).run()  # doctest: +SKIP
     >>> print(results.table())                                                                     # doctest: +SKIP
@@ -42,8 +73,13 @@ def create_battle(bots: Sequence[BotSpec], settings: BattleSettings | None = Non
     settings = settings or BattleSettings()
     if positions is not None:
         check_positions(positions, len(bots), settings.width, settings.height)
-    return Battle(settings, make_controllers(bots, seed), seed=seed, positions=positions, data_dir=data_dir,
-                  obstacles=obstacles)
+    controllers = make_controllers(bots, seed, sandbox, settings.hang_timeout)
+    try:
+        return Battle(settings, controllers, seed=seed, positions=positions, data_dir=data_dir,
+                      obstacles=obstacles)
+    except BaseException:
+        _close(controllers)
+        raise
 
 
 def check_positions(positions: Sequence[InitialPosition | None], bots: int, width: float, height: float) -> None:

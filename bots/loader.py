@@ -12,7 +12,7 @@ from types import ModuleType
 
 from bots.samples import SAMPLE_BOTS
 
-__all__ = ["BotLoadError", "load_bot_class"]
+__all__ = ["BotLoadError", "is_code_spec", "load_bot_class", "split_code_spec"]
 
 # Modules loaded from files live under this prefix, one name per resolved path.
 FILE_MODULE_PREFIX = "tankarena_bot_files"
@@ -48,6 +48,30 @@ def load_bot_class(spec: str) -> type:
     if colon:
         return _load_from_module(file_part.strip(), class_name.strip(), spec)
     return _load_builtin(text)
+
+
+def split_code_spec(spec: str) -> tuple[str, str]:
+    """What a spec names: ('file', path), ('module', package.module), ('builtin', name) or ('data', spec).
+
+    'data' is a learned bot (``lut:``, ``nn:``): a table or weights played by the project's own code.
+    """
+    text = spec.strip()
+    prefix, colon, _ = text.partition(":")
+    if colon and prefix.strip().casefold() in SPEC_PREFIXES:
+        return "data", text
+    file_part, colon, _ = text.rpartition(":")
+    if colon and file_part.endswith(".py"):
+        return "file", file_part
+    if text.endswith(".py"):
+        return "file", text
+    if colon:
+        return "module", file_part.strip()
+    return "builtin", text
+
+
+def is_code_spec(spec: str) -> bool:
+    """Whether ``spec`` names code from outside the project (a file or module): the bots a sandbox is for."""
+    return split_code_spec(spec)[0] in ("file", "module")
 
 
 def _load_prefixed(prefix: str, rest: str, spec: str) -> type:

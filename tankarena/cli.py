@@ -49,6 +49,10 @@ def battle(
                                                 show_default=False)] = None,
     watch: Annotated[bool, typer.Option("--watch", help="Watch the battle in a window as it runs.")] = False,
     tps: Annotated[float, typer.Option(help="Turns per second with --watch.")] = 30.0,
+    sandbox: Annotated[bool, typer.Option(
+        "--sandbox/--no-sandbox",
+        help="Play bots from files and modules each in a confined process (the default); --no-sandbox runs "
+             "them in this process, for your own bots, faster.")] = True,
 ) -> None:
     """Run a headless battle and print Robocode's results table."""
     from arena import BattleSettings
@@ -65,7 +69,7 @@ def battle(
                                   inactivity_time=inactivity_time, hide_enemy_names=hide_enemy_names,
                                   turn_time_limit=turn_time_limit or None)
         fixed = parse_positions(positions) if positions else None
-        the_battle = create_battle(bots, settings, seed=seed, positions=fixed)
+        the_battle = create_battle(bots, settings, seed=seed, positions=fixed, sandbox=sandbox)
     except (BotLoadError, ValueError) as exc:
         fail(str(exc))
     finish_outputs = replay_cmd.live_outputs(the_battle, record, watch, tps)

@@ -1,0 +1,206 @@
+"""The sandboxed bot's process: ``python -m bots.sandbox.child READ_FD WRITE_FD``.
+
+It imports what every bot needs, confines itself (``bots.sandbox.confine``), and only then loads the bot, so the
+bot's module body already runs confined. Then it plays: each message from the engine runs the bot's code up to
+its next turn, in the same ``BotController`` an in-process bot uses, and the answer carries the commands back.
+"""
+
+from __future__ import annotations
+
+import importlib.util
+import io
+import os
+import pickle
+import site
+import sys
+import traceback
+from pathlib import Path
+
+import arena  # noqa: F401 - imported before confinement, with everything a bot may use of it
+import bots
+import bots.samples  # noqa: F401
+from arena.controller import Commands, RobotKind
+from bots.sandbox import protocol
+from bots.sandbox.confine import Limits, confine
+
+_KINDS = list(RobotKind)
+_MAX_OUTBOX = 1000
+
+
+class _Console(io.TextIOBase):
+    """``print()`` in the bot: lines go to the engine with the next answer, a bounded number of them."""
+
+    def __init__(self, outbox: list[str]) -> None:
+        self.outbox = outbox
+        self.partial = ""
+
+    def writable(self) -> bool:
+        return True
+
+    def write(self, text: str) -> int:
+        lines = (self.partial + str(text)).split("\n")
+        self.partial = lines.pop()[:protocol.MAX_LINE]
+        room = _MAX_OUTBOX - len(self.outbox)
+        if room > 0:
+            self.outbox.extend(line[:protocol.MAX_LINE] for line in lines[:room])
+        return len(text)
+
+
+def bot_paths(spec: str) -> tuple[list[Path], list[Path]]:
+    """What the bot may read besides Python itself: (readable paths, folders whose listing alone is readable).
+
+    A bot file may import the modules beside it, as on Robocode's class path: the folder can be listed, and its
+    ``.py`` files and packages read; nothing else in it. A ``package.module`` bot may read its top package.
+    """
+    from bots.loader import split_code_spec
+
+    kind, target = split_code_spec(spec)
+    if kind == "file":
+        path = Path(target).resolve()
+        folder = path.parent
+        readable = [path]
+        try:
+            for entry in folder.iterdir():
+                if entry.suffix == ".py" or (entry / "__init__.py").is_file():
+                    readable.append(entry)
+        except OSError:
+            pass
+        return readable, [folder]
+    top = target.partition(".")[0]
+    try:
+        found = importlib.util.find_spec(top)
+    except (ImportError, ValueError):
+        return [], []
+    if found is None:
+        return [], []
+    if found.submodule_search_locations:
+        places = [Path(p) for p in found.submodule_search_locations]
+    elif found.origin:
+        places = [Path(found.origin)]
+    else:
+        return [], []
+    return places, [p.parent for p in places]
+
+
+def python_paths() -> list[Path]:
+    """The interpreter's own files, the installed packages and the system libraries: all code, no user data."""
+    places = {Path(sys.prefix), Path(sys.base_prefix), Path(sys.exec_prefix)}
+    places.update(Path(p) for p in site.getsitepackages())
+    places.update(Path(os.path.dirname(m.__file__)) for m in (arena, bots))
+    places.update(Path(p) for p in ("/usr/lib", "/usr/lib64", "/lib", "/lib64", "/usr/local/lib"))
+    return sorted(places)
+
+
+def main(read_fd: int, write_fd: int) -> int:
+    hello = pickle.loads(protocol.read_message(read_fd))
+    spec: str = hello["spec"]
+    data_dir = Path(hello["data_dir"])
+    readable, listable = bot_paths(spec)
+    listable += [Path(os.path.dirname(m.__file__)).parent for m in (arena, bots)]
+    try:
+        layers = confine(python_paths() + readable, listable, data_dir, Limits(**hello["limits"]))
+    except OSError as exc:
+        os.write(write_fd, protocol.frame(protocol.pack_load_failed(f"the sandbox could not be set up: {exc}")))
+        return 2
+    outbox: list[str] = []
+    sys.stdout = sys.stderr = _Console(outbox)
+
+    from bots.loader import BotLoadError, load_bot_class
+    from bots.robot import BotController
+
+    try:
+        bot_class = load_bot_class(spec)
+    except BotLoadError as exc:
+        answer = protocol.pack_load_failed(str(exc))
+    except BaseException as exc:  # noqa: BLE001 - whatever the module body does, the engine gets one line
+        answer = protocol.pack_load_failed(f"error while loading {spec!r}: {type(exc).__name__}: {exc}")
+    else:
+        answer = protocol.pack_loaded(_KINDS.index(bot_class.KIND), bot_class.__name__, layers)
+    os.write(write_fd, protocol.frame(answer))
+    if answer[:1] != protocol.LOADED:
+        return 1
+    controller = BotController(bot_class, entropy=hello["entropy"])
+    _Player(controller, outbox, read_fd, write_fd).serve()
+    return 0
+
+
+class _Player:
+    """Plays the engine's messages on the bot's controller."""
+
+    def __init__(self, controller: object, outbox: list[str], read_fd: int, write_fd: int) -> None:
+        self.controller = controller
+        self.outbox = outbox
+        self.read_fd = read_fd
+        self.write_fd = write_fd
+        self.commands = Commands()
+        self.bullets: dict[int, object] = {}
+        self.name = ""
+        self.sent_output = 0
+
+    def serve(self) -> None:
+        while True:
+            try:
+                message = pickle.loads(protocol.read_message(self.read_fd))
+            except EOFError:
+                return
+            op = message[0]
+            if op == "close":
+                return
+            failure = None
+            try:
+                if op == "start":
+                    _, statics, state, status = message
+                    self.name = statics.name
+                    self._apply(state)
+                    self.controller.start_round(statics, self.commands, status)
+                elif op == "think":
+                    _, status, events, state, updates = message
+                    self._apply(state)
+                    self.controller.think(status, self._own_bullets(events, updates))
+                elif op == "over":
+                    _, events, updates = message
+                    self.controller.round_over(self._own_bullets(events, updates))
+            except BaseException:  # noqa: BLE001 - sys.exit, KeyboardInterrupt...: this bot's fault, not the engine's
+                failure = traceback.format_exc()
+            failure = failure or self.controller.failure
+            self.controller.failure = None
+            bullet = self.commands.fire_bullet
+            if self.commands.fire_power is not None and bullet is not None:
+                self.bullets[bullet.bullet_id] = bullet
+            output = self.controller.output
+            lines = self.outbox + output[self.sent_output:]
+            self.sent_output = len(output)
+            self.outbox.clear()
+            os.write(self.write_fd, protocol.frame(protocol.pack_commands(self.commands, failure, lines)))
+
+    def _apply(self, state: tuple) -> None:
+        """The engine's copy of the command set, as it left it after the turn (remaining amounts counted down)."""
+        c = self.commands
+        (c.distance_remaining, c.body_turn_remaining, c.gun_turn_remaining, c.radar_turn_remaining,
+         c.max_velocity, c.max_turn_rate, c.adjust_gun_for_body_turn, c.adjust_radar_for_body_turn,
+         c.adjust_radar_for_gun_turn, c.adjust_radar_for_body_turn_set, c.scan, c.fire_power,
+         c.fire_assist_angle) = state
+        if c.fire_power is None:
+            c.fire_bullet = None
+
+    def _own_bullets(self, events: list, updates: list[tuple]) -> list:
+        """Bring this bot's bullets up to date; events about them carry the very objects ``fire()`` returned."""
+        bullets = self.bullets
+        for bullet_id, heading, x, y, power, active, victim in updates:
+            bullet = bullets.get(bullet_id)
+            if bullet is not None:
+                bullet.heading_radians, bullet.x, bullet.y, bullet.power = heading, x, y, power
+                bullet.is_active, bullet.victim = active, victim
+        for event in events:
+            bullet = getattr(event, "bullet", None)
+            if bullet is not None and bullet.name == self.name and bullet.bullet_id in bullets:
+                object.__setattr__(event, "bullet", bullets[bullet.bullet_id])
+        for bullet_id, *_, active, _victim in updates:
+            if not active:
+                bullets.pop(bullet_id, None)
+        return events
+
+
+if __name__ == "__main__":
+    os.dup2(os.open(os.devnull, os.O_RDWR), 0)
+    sys.exit(main(int(sys.argv[1]), int(sys.argv[2])))

@@ -1,0 +1,184 @@
+"""The messages between the engine and a sandboxed bot's process.
+
+Every message is a 4-byte little-endian length and a payload. The engine trusts its own messages to the child
+(a pickle), never the child's: the child answers in fixed binary layouts that the engine unpacks with sizes
+checked, so a bot that has taken over its process can send nothing but numbers and bounded text.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import struct
+
+from arena.controller import Commands
+
+MAX_MESSAGE = 1 << 18
+"""The largest message the engine reads from a child (bytes); a longer one is a protocol violation."""
+MAX_TEXT = 16_000
+"""The longest failure text kept from a child (characters)."""
+MAX_LINE = 1_000
+"""The longest console line kept from a child (characters)."""
+MAX_LINES = 100
+"""Console lines a child may send with one answer."""
+
+LOADED, LOAD_FAILED, COMMANDS = b"L", b"E", b"C"
+"""The tags of the child's answers: bot loaded, bot failed to load, commands (after a turn or a round's end)."""
+
+_HEADER = struct.Struct("<I")
+_LOADED = struct.Struct("<B")
+# remaining move and turns, max velocity, max turn rate; four adjust flags and scan; fire: flag, power, assist
+# flag, assist angle, bullet heading, x, y, id; five colours: flag, r, g, b
+_COMMANDS = struct.Struct("<6d5B BdBd3dq" + "4B" * 5)
+_COLOR_PARTS = ("body", "gun", "radar", "bullet", "scan")
+_COUNT = struct.Struct("<H")
+_LENGTH = struct.Struct("<I")
+
+
+class ProtocolError(Exception):
+    """The child sent something that is not a well-formed answer."""
+
+
+def frame(payload: bytes) -> bytes:
+    """A message ready to write."""
+    return _HEADER.pack(len(payload)) + payload
+
+
+def read_exact(fd: int, size: int) -> bytes:
+    """Read ``size`` bytes from a blocking fd; raises EOFError if it closes first."""
+    chunks = []
+    while size:
+        chunk = os.read(fd, size)
+        if not chunk:
+            raise EOFError("the other side closed the channel")
+        chunks.append(chunk)
+        size -= len(chunk)
+    return b"".join(chunks)
+
+
+def read_message(fd: int, limit: int | None = None) -> bytes:
+    """One message from a blocking fd."""
+    (size,) = _HEADER.unpack(read_exact(fd, _HEADER.size))
+    if limit is not None and size > limit:
+        raise ProtocolError(f"a {size}-byte message, over the {limit}-byte limit")
+    return read_exact(fd, size)
+
+
+# --- the child's side ---------------------------------------------------------------------------------------
+def pack_loaded(kind_index: int, name: str, layers: list[str]) -> bytes:
+    """The answer to a successful load: the robot's kind, its class name and the confinement layers in force."""
+    return LOADED + _LOADED.pack(kind_index) + _text(name, 200) + _text(",".join(layers), 500)
+
+
+def pack_load_failed(message: str) -> bytes:
+    """The answer to a failed load: the loader's one-line message."""
+    return LOAD_FAILED + _text(message, MAX_TEXT)
+
+
+def pack_commands(commands: Commands, failure: str | None, lines: list[str]) -> bytes:
+    """The answer to a turn: the command set, the failure text (empty for none) and new console lines."""
+    power = commands.fire_power
+    assist = commands.fire_assist_angle
+    bullet = commands.fire_bullet
+    has_bullet = power is not None and bullet is not None
+    colors = commands.colors
+    color_fields: list[int] = []
+    for part in _COLOR_PARTS:
+        color = getattr(colors, part)
+        if color is None:
+            color_fields += [0, 0, 0, 0]
+        else:
+            color_fields += [1] + [min(max(int(c), 0), 255) for c in color[:3]]
+    body = _COMMANDS.pack(
+        commands.distance_remaining, commands.body_turn_remaining, commands.gun_turn_remaining,
+        commands.radar_turn_remaining, commands.max_velocity, commands.max_turn_rate,
+        commands.adjust_gun_for_body_turn, commands.adjust_radar_for_body_turn, commands.adjust_radar_for_gun_turn,
+        commands.adjust_radar_for_body_turn_set, commands.scan,
+        power is not None, 0.0 if power is None else power, assist is not None, 0.0 if assist is None else assist,
+        bullet.heading_radians if has_bullet else 0.0, bullet.x if has_bullet else 0.0,
+        bullet.y if has_bullet else 0.0, bullet.bullet_id if has_bullet else 0, *color_fields)
+    lines = lines[:MAX_LINES]
+    return (COMMANDS + body + _text(failure or "", MAX_TEXT) + _COUNT.pack(len(lines))
+            + b"".join(_text(line, MAX_LINE) for line in lines))
+
+
+def _text(text: str, limit: int) -> bytes:
+    data = text[:limit].encode("utf-8", "replace")
+    return _LENGTH.pack(len(data)) + data
+
+
+# --- the engine's side --------------------------------------------------------------------------------------
+class Reader:
+    """Unpacks one answer from the child, every size checked."""
+
+    def __init__(self, data: bytes) -> None:
+        self.data = data
+        self.pos = 0
+
+    def take(self, size: int) -> bytes:
+        end = self.pos + size
+        if size < 0 or end > len(self.data):
+            raise ProtocolError("a truncated answer")
+        chunk = self.data[self.pos:end]
+        self.pos = end
+        return chunk
+
+    def text(self, limit: int) -> str:
+        (size,) = _LENGTH.unpack(self.take(_LENGTH.size))
+        if size > 4 * limit:
+            raise ProtocolError(f"a {size}-byte text, over its limit")
+        return self.take(size).decode("utf-8", "replace")[:limit]
+
+    def done(self) -> None:
+        if self.pos != len(self.data):
+            raise ProtocolError("trailing bytes after an answer")
+
+
+def unpack_loaded(reader: Reader) -> tuple[int, str, list[str]]:
+    """(kind index, class name, layers) from a LOADED answer (tag already read)."""
+    (kind,) = _LOADED.unpack(reader.take(_LOADED.size))
+    name = reader.text(200)
+    layers = [layer for layer in reader.text(500).split(",") if layer]
+    reader.done()
+    return kind, name, layers
+
+
+class FiredBullet:
+    """What the engine needs of a bullet the child fired: its id and where it starts."""
+
+    __slots__ = ("heading", "x", "y", "bullet_id")
+
+    def __init__(self, heading: float, x: float, y: float, bullet_id: int) -> None:
+        self.heading, self.x, self.y, self.bullet_id = heading, x, y, bullet_id
+
+
+def unpack_commands(reader: Reader, commands: Commands) -> tuple[FiredBullet | None, str | None, list[str]]:
+    """Copy a COMMANDS answer (tag already read) into ``commands``; returns (bullet fired, failure, lines)."""
+    values = _COMMANDS.unpack(reader.take(_COMMANDS.size))
+    (commands.distance_remaining, commands.body_turn_remaining, commands.gun_turn_remaining,
+     commands.radar_turn_remaining, commands.max_velocity, commands.max_turn_rate) = values[:6]
+    commands.adjust_gun_for_body_turn = bool(values[6])
+    commands.adjust_radar_for_body_turn = bool(values[7])
+    commands.adjust_radar_for_gun_turn = bool(values[8])
+    commands.adjust_radar_for_body_turn_set = bool(values[9])
+    commands.scan = bool(values[10])
+    has_fire, power, has_assist, assist, heading, x, y, bullet_id = values[11:19]
+    fired = None
+    if has_fire and math.isfinite(power):
+        commands.fire_power = power
+        commands.fire_assist_angle = assist if has_assist and math.isfinite(assist) else None
+        fired = FiredBullet(heading, x, y, bullet_id)
+    else:
+        commands.fire_power = None
+        commands.fire_assist_angle = None
+    colors = commands.colors
+    for i, part in enumerate(_COLOR_PARTS):
+        flag, r, g, b = values[19 + 4 * i:23 + 4 * i]
+        setattr(colors, part, (r, g, b) if flag else None)
+    failure = reader.text(MAX_TEXT) or None
+    (count,) = _COUNT.unpack(reader.take(_COUNT.size))
+    if count > MAX_LINES:
+        raise ProtocolError(f"{count} console lines in one answer, over the limit of {MAX_LINES}")
+    lines = [reader.text(MAX_LINE) for _ in range(count)]
+    reader.done()
+    return fired, failure, lines
