@@ -54,6 +54,10 @@ def tournament(
     match_timeout: Annotated[float, typer.Option(
         help="Seconds after which a match's worker is killed and the match recorded as failed; 0: none.",
     )] = 600.0,
+    sandbox: Annotated[bool, typer.Option(
+        "--sandbox/--no-sandbox",
+        help="Play bots from files and modules each in a confined process (the default); --no-sandbox plays "
+             "them in the workers, for your own bots, faster.")] = True,
 ) -> None:
     """Run a tournament: every match's result appended to --out as it ends, then a summary and report."""
     from tankarena.cli import fail
@@ -84,9 +88,9 @@ def tournament(
     resuming = resume and (out / CONFIG_FILE).exists()
     try:  # the options first: a wrong one is refused before any bot is loaded
         options = RunOptions(backend=backend, workers=workers, memory_limit_mb=memory_limit or None,  # type: ignore[arg-type]
-                             match_timeout=match_timeout or None, ray_address=ray_address)
+                             match_timeout=match_timeout or None, ray_address=ray_address, sandbox=sandbox)
         config = _config(given, out if resuming else None)
-        check_bots(config)
+        check_bots(config, sandbox)
     except (ValueError, StoreError) as exc:  # BotLoadError is a ValueError
         fail(str(exc))
     console = _console()

@@ -10,11 +10,12 @@ from pathlib import Path
 
 from arena import BattleResults
 from bots import Robot, create_battle
+from bots.sandbox import SandboxedBot
 from tournaments.config import TournamentConfig
 from tournaments.record import Fault, MatchRecord, trim_detail
 from tournaments.schedule import Match
 
-BotResolver = Callable[[str], type[Robot]]
+BotResolver = Callable[[str], "type[Robot] | SandboxedBot"]
 """Turns a bot spec into its class (``bots.loader.load_bot_class``, or a cache around it)."""
 
 
@@ -22,17 +23,24 @@ class BotCache:
     """Loads each bot class once per process: a worker plays many matches with the same bots.
 
     ``aliases`` maps a spec to where it is loaded from instead (a copy of its file shipped to this machine).
+    With ``sandbox``, a file or module bot is not loaded here at all: it becomes a ``SandboxedBot``, which each
+    match plays in a fresh confined process.
     """
 
-    def __init__(self, aliases: dict[str, str] | None = None) -> None:
-        self._classes: dict[str, type[Robot]] = {}
+    def __init__(self, aliases: dict[str, str] | None = None, sandbox: bool = False) -> None:
+        self._classes: dict[str, type[Robot] | SandboxedBot] = {}
         self._aliases = aliases or {}
+        self.sandbox = sandbox
 
-    def __call__(self, spec: str) -> type[Robot]:
+    def __call__(self, spec: str) -> type[Robot] | SandboxedBot:
         if spec not in self._classes:
-            from bots.loader import load_bot_class
+            from bots.loader import is_code_spec, load_bot_class
 
-            self._classes[spec] = load_bot_class(self._aliases.get(spec, spec))
+            source = self._aliases.get(spec, spec)
+            if self.sandbox and is_code_spec(source):
+                self._classes[spec] = SandboxedBot(source)
+            else:
+                self._classes[spec] = load_bot_class(source)
         return self._classes[spec]
 
 

@@ -31,6 +31,8 @@ class RunOptions:
     """Seconds after which a match's worker is killed and the match recorded as failed."""
     ray_address: str | None = None
     """The Ray cluster to join; None starts a local one."""
+    sandbox: bool = True
+    """Play bots from files and modules each in a confined process (``bots.sandbox``), not in the worker."""
 
     def __post_init__(self) -> None:
         if self.backend not in ("serial", "process", "ray"):
@@ -50,15 +52,16 @@ def make_backend(options: RunOptions) -> Backend:
     if options.backend == "serial":
         from tournaments.backends.serial import SerialBackend
 
-        return SerialBackend()
+        return SerialBackend(options.sandbox)
     if options.backend == "process":
         from tournaments.backends.process import ProcessBackend
 
-        return ProcessBackend(options.workers, options.memory_limit_mb, options.match_timeout)
+        return ProcessBackend(options.workers, options.memory_limit_mb, options.match_timeout,
+                              sandbox=options.sandbox)
     if options.backend == "ray":
         from tournaments.backends.ray_cluster import RayBackend
 
-        return RayBackend(options.ray_address, options.workers, options.match_timeout)
+        return RayBackend(options.ray_address, options.workers, options.match_timeout, sandbox=options.sandbox)
     raise ValueError(f"unknown backend {options.backend!r}; choose serial, process or ray")
 
 
@@ -77,12 +80,20 @@ def open_store(out: Path, config: TournamentConfig | None, resume: bool) -> Resu
     return ResultStore.create(out, config)
 
 
-def check_bots(config: TournamentConfig) -> None:
-    """Load every bot once here, so that a wrong name fails at once (``BotLoadError``), not in every match."""
-    from bots.loader import load_bot_class
+def check_bots(config: TournamentConfig, sandbox: bool = True) -> None:
+    """Load every bot once, so that a wrong name fails at once (``BotLoadError``), not in every match.
+
+    With ``sandbox``, a file or module bot is loaded in a sandbox, never in this process: its module body runs
+    only where it will play, under the same limits.
+    """
+    from bots.loader import is_code_spec, load_bot_class
+    from bots.sandbox import check_bot
 
     for spec in config.bots:
-        load_bot_class(spec)
+        if sandbox and is_code_spec(spec):
+            check_bot(spec)
+        else:
+            load_bot_class(spec)
 
 
 def run_tournament(config: TournamentConfig | None, out: Path, options: RunOptions | None = None,
@@ -96,11 +107,11 @@ def run_tournament(config: TournamentConfig | None, out: Path, options: RunOptio
     options = options or RunOptions()
     progress = progress or NoProgress()
     if config is not None:
-        check_bots(config)
+        check_bots(config, options.sandbox)
     store = open_store(out, config, resume)
     if config is None:
         config = store.config
-        check_bots(config)
+        check_bots(config, options.sandbox)
     backend = make_backend(options)
     with store.lock():
         store.repair()

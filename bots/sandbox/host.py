@@ -105,7 +105,7 @@ class SandboxController:
         self._started = 0.0
         self._timeout: BotTimeout | None = None
         self._private = Path(tempfile.mkdtemp(prefix="tankarena-sandbox-"))
-        self._log = tempfile.TemporaryFile()
+        self._log = tempfile.TemporaryFile()  # noqa: SIM115 - lives as long as the process; closed in close()
         to_child_r, self._to_child = os.pipe()
         self._from_child, from_child_w = os.pipe()
         root = Path(bots.__file__).resolve().parent.parent

@@ -11,10 +11,28 @@ from tournaments import RunOptions, run_tournament
 from tournaments.store import ResultStore
 
 
-def test_broken_bots_are_recorded_and_the_rest_completes(tmp_path: Path) -> None:
-    config = small_config("SpinBot", *(spec(name) for name in ("Raiser", "Looper", "Hog", "Crasher", "Stuck")),
-                          "Fire", mode="gauntlet", rounds=1)
-    options = RunOptions(backend="process", workers=2, memory_limit_mb=1024, match_timeout=4.0)
+BROKEN = ("Raiser", "Looper", "Hog", "Crasher", "Stuck")
+
+
+def test_sandboxed_broken_bots_are_faults_and_every_match_completes(tmp_path: Path) -> None:
+    config = small_config("SpinBot", *(spec(name) for name in BROKEN), "Fire", mode="gauntlet", rounds=1)
+    options = RunOptions(backend="process", workers=2, memory_limit_mb=2048, match_timeout=20.0)
+    summary = run_tournament(config, tmp_path, options)
+
+    records = {r.bots[1].rsplit(":", 1)[-1]: r for r in ResultStore.open(tmp_path).records()}
+    assert len(records) == 6 and summary.complete and not summary.failures
+    assert all(record.ok for record in records.values())
+    assert "this bot is broken" in records["Raiser"].faults[0].detail
+    assert records["Looper"].faults[0].reason == "hang"
+    assert "MemoryError" in records["Hog"].faults[0].detail
+    assert "killed by SIGKILL" in records["Crasher"].faults[0].detail  # its own process, not the worker
+    assert records["Stuck"].faults[0].reason == "hang", "a loop in C is stopped with the bot's process"
+    assert not records["Fire"].faults
+
+
+def test_unsandboxed_broken_bots_cost_only_their_match(tmp_path: Path) -> None:
+    config = small_config("SpinBot", *(spec(name) for name in BROKEN), "Fire", mode="gauntlet", rounds=1)
+    options = RunOptions(backend="process", workers=2, memory_limit_mb=1024, match_timeout=4.0, sandbox=False)
     summary = run_tournament(config, tmp_path, options)
 
     records = {r.bots[1].rsplit(":", 1)[-1]: r for r in ResultStore.open(tmp_path).records()}

@@ -33,13 +33,14 @@ class ProcessBackend:
     """A pool of ``workers`` processes that survives the death of any of them."""
 
     def __init__(self, workers: int, memory_limit_mb: int | None = 2048, match_timeout: float | None = 600.0,
-                 poll_interval: float = 0.5) -> None:
+                 poll_interval: float = 0.5, sandbox: bool = True) -> None:
         if workers < 1:
             raise ValueError(f"--workers must be at least 1, not {workers}")
         self.workers = workers
         self.memory_limit_mb = memory_limit_mb
         self.match_timeout = match_timeout
         self.poll_interval = poll_interval
+        self.sandbox = sandbox
 
     def run(self, config: TournamentConfig, matches: Sequence[Match]) -> Generator[MatchRecord, None, None]:
         """Play ``matches`` on the pool; yields records as matches finish."""
@@ -49,7 +50,7 @@ class ProcessBackend:
         pool: list[_Worker] = []
         try:
             for _ in range(min(self.workers, len(pending))):
-                worker = _Worker(context, config_data, self.memory_limit_mb)
+                worker = _Worker(context, config_data, self.memory_limit_mb, self.sandbox)
                 worker.give(pending.popleft())
                 pool.append(worker)
             while any(w.match is not None for w in pool):
@@ -67,7 +68,7 @@ class ProcessBackend:
                         continue
                     if not healthy:
                         worker.stop()
-                        worker = pool[slot] = _Worker(context, config_data, self.memory_limit_mb)
+                        worker = pool[slot] = _Worker(context, config_data, self.memory_limit_mb, self.sandbox)
                     worker.give(pending.popleft())
         finally:
             for worker in pool:
@@ -103,10 +104,11 @@ class _Worker:
     """One worker process and the parent's end of its pipe."""
 
     def __init__(self, context: multiprocessing.context.SpawnContext, config_data: dict,
-                 memory_limit_mb: int | None) -> None:
+                 memory_limit_mb: int | None, sandbox: bool) -> None:
         self.conn, child_conn = context.Pipe()
         self.process: BaseProcess = context.Process(target=_worker_main, args=(child_conn, config_data,
-                                                                                memory_limit_mb), daemon=True)
+                                                                                memory_limit_mb, sandbox),
+                                                    daemon=True)
         self.process.start()
         child_conn.close()
         self.match: Match | None = None
@@ -135,7 +137,7 @@ class _Worker:
         self.conn.close()
 
 
-def _worker_main(conn: Connection, config_data: dict, memory_limit_mb: int | None) -> None:
+def _worker_main(conn: Connection, config_data: dict, memory_limit_mb: int | None, sandbox: bool) -> None:
     """A worker's loop: receive a match, play it in the main thread, send back its record; None ends it."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the parent's to handle
     _die_with_parent()
@@ -145,7 +147,7 @@ def _worker_main(conn: Connection, config_data: dict, memory_limit_mb: int | Non
         resource.setrlimit(resource.RLIMIT_AS, (limit if hard == resource.RLIM_INFINITY else min(limit, hard),
                                                 hard))
     config = TournamentConfig.from_dict(config_data)
-    cache = BotCache()
+    cache = BotCache(sandbox=sandbox)
     while True:
         try:
             match = conn.recv()

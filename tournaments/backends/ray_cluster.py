@@ -31,11 +31,13 @@ class RayBackend:
     """Runs batches of matches as Ray tasks."""
 
     def __init__(self, address: str | None = None, cpus: int | None = None,
-                 match_timeout: float | None = 600.0, rounds_per_task: int = ROUNDS_PER_TASK) -> None:
+                 match_timeout: float | None = 600.0, rounds_per_task: int = ROUNDS_PER_TASK,
+                 sandbox: bool = True) -> None:
         self.address = address
         self.cpus = cpus
         self.match_timeout = match_timeout
         self.rounds_per_task = rounds_per_task
+        self.sandbox = sandbox
 
     def run(self, config: TournamentConfig, matches: Sequence[Match]) -> Generator[MatchRecord, None, None]:
         """Play ``matches`` on the cluster; yields records batch by batch as batches finish."""
@@ -48,7 +50,7 @@ class RayBackend:
         in_flight: dict[Any, tuple[list[Match], float]] = {}
         try:
             slots = max(1, int(ray.cluster_resources().get("CPU", 1)))
-            bundle = ray.put({"config": config.to_dict(), "sources": _sources(config)})
+            bundle = ray.put({"config": config.to_dict(), "sources": _sources(config), "sandbox": self.sandbox})
             play = ray.remote(num_cpus=1, max_retries=0)(_play_batch)
             queue = deque(_batches(matches, self.rounds_per_task, slots))
             while queue or in_flight:
@@ -139,7 +141,7 @@ def _play_batch(bundle: dict[str, Any], batch: list[Match]) -> list[MatchRecord]
             partial.write_text(source)
             partial.replace(local)
         aliases[spec] = f"{local}{class_part}"
-    cache = BotCache(aliases)
+    cache = BotCache(aliases, sandbox=bundle.get("sandbox", True))
     return [play_match(config, match, cache) for match in batch]
 
 

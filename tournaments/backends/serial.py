@@ -14,8 +14,11 @@ from tournaments.schedule import Match
 class SerialBackend:
     """Plays the matches in the calling (main) thread."""
 
+    def __init__(self, sandbox: bool = True) -> None:
+        self.sandbox = sandbox
+
     def run(self, config: TournamentConfig, matches: Sequence[Match]) -> Generator[MatchRecord, None, None]:
         """Play each match in turn."""
-        cache = BotCache()
+        cache = BotCache(sandbox=self.sandbox)
         for match in matches:
             yield play_match(config, match, cache)
