@@ -10,7 +10,6 @@ from tournament_helpers import small_config, spec
 from tournaments import RunOptions, run_tournament
 from tournaments.store import ResultStore
 
-
 BROKEN = ("Raiser", "Looper", "Hog", "Crasher", "Stuck")
 
 
