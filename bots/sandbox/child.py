@@ -136,6 +136,7 @@ class _Player:
         self.bullets: dict[int, object] = {}
         self.name = ""
         self.sent_output = 0
+        self.colors: tuple = (None,) * 5
 
     def serve(self) -> None:
         while True:
@@ -168,10 +169,16 @@ class _Player:
             if self.commands.fire_power is not None and bullet is not None:
                 self.bullets[bullet.bullet_id] = bullet
             output = self.controller.output
-            lines = self.outbox + output[self.sent_output:]
+            lines = self.outbox + output[self.sent_output:] if self.outbox or len(output) > self.sent_output else []
             self.sent_output = len(output)
             self.outbox.clear()
-            os.write(self.write_fd, protocol.frame(protocol.pack_commands(self.commands, failure, lines)))
+            c = self.commands.colors
+            colors = (c.body, c.gun, c.radar, c.bullet, c.scan)
+            if colors == self.colors:
+                colors = None
+            else:
+                self.colors = colors
+            os.write(self.write_fd, protocol.frame(protocol.pack_commands(self.commands, failure, lines, colors)))
 
     def _apply(self, state: tuple) -> None:
         """The engine's copy of the command set, as it left it after the turn (remaining amounts counted down)."""

@@ -245,7 +245,7 @@ class SandboxController:
         commands = self._commands
         assert commands is not None
         try:
-            fired, failure, lines = protocol.unpack_commands(protocol.Reader(answer[1:]), commands)
+            fired, failure, lines = protocol.unpack_commands(answer, commands)
         except protocol.ProtocolError as exc:
             _kill(self._process)
             self._gone = f"the bot's process broke the sandbox protocol ({exc}) and was stopped"

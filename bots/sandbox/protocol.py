@@ -27,9 +27,13 @@ LOADED, LOAD_FAILED, COMMANDS = b"L", b"E", b"C"
 
 _HEADER = struct.Struct("<I")
 _LOADED = struct.Struct("<B")
-# remaining move and turns, max velocity, max turn rate; four adjust flags and scan; fire: flag, power, assist
-# flag, assist angle, bullet heading, x, y, id; five colours: flag, r, g, b
-_COMMANDS = struct.Struct("<6d5B BdBd3dq" + "4B" * 5)
+# remaining move and turns, max velocity, max turn rate; four adjust flags and scan; which extras follow
+_COMMANDS = struct.Struct("<6d5BB")
+_HAS_FIRE, _HAS_COLORS, _HAS_FAILURE, _HAS_LINES = 1, 2, 4, 8
+# the bullet fired: power, assist flag and angle, the bullet's heading, x, y and id
+_FIRE = struct.Struct("<dBd3dq")
+# five colours (body, gun, radar, bullet, scan): flag, r, g, b
+_COLORS = struct.Struct("<" + "4B" * 5)
 _COLOR_PARTS = ("body", "gun", "radar", "bullet", "scan")
 _COUNT = struct.Struct("<H")
 _LENGTH = struct.Struct("<I")
@@ -75,31 +79,44 @@ def pack_load_failed(message: str) -> bytes:
     return LOAD_FAILED + _text(message, MAX_TEXT)
 
 
-def pack_commands(commands: Commands, failure: str | None, lines: list[str]) -> bytes:
-    """The answer to a turn: the command set, the failure text (empty for none) and new console lines."""
+def pack_commands(commands: Commands, failure: str | None, lines: list[str], colors: tuple | None) -> bytes:
+    """The answer to a turn: the command set, then what is new, if anything: colours, failure text, console lines.
+
+    ``colors`` is the robot's (body, gun, radar, bullet, scan) when they changed since the last answer.
+    """
     power = commands.fire_power
-    assist = commands.fire_assist_angle
-    bullet = commands.fire_bullet
-    has_bullet = power is not None and bullet is not None
-    colors = commands.colors
-    color_fields: list[int] = []
-    for part in _COLOR_PARTS:
-        color = getattr(colors, part)
-        if color is None:
-            color_fields += [0, 0, 0, 0]
-        else:
-            color_fields += [1] + [min(max(int(c), 0), 255) for c in color[:3]]
-    body = _COMMANDS.pack(
-        commands.distance_remaining, commands.body_turn_remaining, commands.gun_turn_remaining,
-        commands.radar_turn_remaining, commands.max_velocity, commands.max_turn_rate,
-        commands.adjust_gun_for_body_turn, commands.adjust_radar_for_body_turn, commands.adjust_radar_for_gun_turn,
-        commands.adjust_radar_for_body_turn_set, commands.scan,
-        power is not None, 0.0 if power is None else power, assist is not None, 0.0 if assist is None else assist,
-        bullet.heading_radians if has_bullet else 0.0, bullet.x if has_bullet else 0.0,
-        bullet.y if has_bullet else 0.0, bullet.bullet_id if has_bullet else 0, *color_fields)
-    lines = lines[:MAX_LINES]
-    return (COMMANDS + body + _text(failure or "", MAX_TEXT) + _COUNT.pack(len(lines))
-            + b"".join(_text(line, MAX_LINE) for line in lines))
+    extras = (_HAS_COLORS if colors is not None else 0) | (_HAS_FAILURE if failure else 0) | (
+        _HAS_LINES if lines else 0)
+    if power is None:
+        body = _COMMANDS.pack(
+            commands.distance_remaining, commands.body_turn_remaining, commands.gun_turn_remaining,
+            commands.radar_turn_remaining, commands.max_velocity, commands.max_turn_rate,
+            commands.adjust_gun_for_body_turn, commands.adjust_radar_for_body_turn,
+            commands.adjust_radar_for_gun_turn, commands.adjust_radar_for_body_turn_set, commands.scan, extras)
+        parts = [COMMANDS, body]
+    else:
+        bullet = commands.fire_bullet
+        assist = commands.fire_assist_angle
+        body = _COMMANDS.pack(
+            commands.distance_remaining, commands.body_turn_remaining, commands.gun_turn_remaining,
+            commands.radar_turn_remaining, commands.max_velocity, commands.max_turn_rate,
+            commands.adjust_gun_for_body_turn, commands.adjust_radar_for_body_turn,
+            commands.adjust_radar_for_gun_turn, commands.adjust_radar_for_body_turn_set, commands.scan,
+            extras | _HAS_FIRE)
+        parts = [COMMANDS, body, _FIRE.pack(power, assist is not None, 0.0 if assist is None else assist,
+                                            bullet.heading_radians, bullet.x, bullet.y, bullet.bullet_id)]
+    if colors is not None:
+        fields: list[int] = []
+        for color in colors:
+            fields += [0, 0, 0, 0] if color is None else [1] + [min(max(int(c), 0), 255) for c in color[:3]]
+        parts.append(_COLORS.pack(*fields))
+    if failure:
+        parts.append(_text(failure, MAX_TEXT))
+    if lines:
+        lines = lines[:MAX_LINES]
+        parts.append(_COUNT.pack(len(lines)))
+        parts.extend(_text(line, MAX_LINE) for line in lines)
+    return b"".join(parts)
 
 
 def _text(text: str, limit: int) -> bytes:
@@ -152,33 +169,45 @@ class FiredBullet:
         self.heading, self.x, self.y, self.bullet_id = heading, x, y, bullet_id
 
 
-def unpack_commands(reader: Reader, commands: Commands) -> tuple[FiredBullet | None, str | None, list[str]]:
-    """Copy a COMMANDS answer (tag already read) into ``commands``; returns (bullet fired, failure, lines)."""
-    values = _COMMANDS.unpack(reader.take(_COMMANDS.size))
+def unpack_commands(data: bytes, commands: Commands) -> tuple[FiredBullet | None, str | None, list[str]]:
+    """Copy a COMMANDS answer into ``commands``; returns (bullet fired, failure, console lines)."""
+    if len(data) < 1 + _COMMANDS.size:
+        raise ProtocolError("a truncated answer")
     (commands.distance_remaining, commands.body_turn_remaining, commands.gun_turn_remaining,
-     commands.radar_turn_remaining, commands.max_velocity, commands.max_turn_rate) = values[:6]
-    commands.adjust_gun_for_body_turn = bool(values[6])
-    commands.adjust_radar_for_body_turn = bool(values[7])
-    commands.adjust_radar_for_gun_turn = bool(values[8])
-    commands.adjust_radar_for_body_turn_set = bool(values[9])
-    commands.scan = bool(values[10])
-    has_fire, power, has_assist, assist, heading, x, y, bullet_id = values[11:19]
-    fired = None
-    if has_fire and math.isfinite(power):
-        commands.fire_power = power
-        commands.fire_assist_angle = assist if has_assist and math.isfinite(assist) else None
-        fired = FiredBullet(heading, x, y, bullet_id)
-    else:
+     commands.radar_turn_remaining, commands.max_velocity, commands.max_turn_rate, gun_body, radar_body,
+     radar_gun, radar_body_set, scan, extras) = _COMMANDS.unpack_from(data, 1)
+    commands.adjust_gun_for_body_turn = gun_body != 0
+    commands.adjust_radar_for_body_turn = radar_body != 0
+    commands.adjust_radar_for_gun_turn = radar_gun != 0
+    commands.adjust_radar_for_body_turn_set = radar_body_set != 0
+    commands.scan = scan != 0
+    if extras == 0 and len(data) == 1 + _COMMANDS.size:  # the usual turn: nothing fired, nothing new
         commands.fire_power = None
         commands.fire_assist_angle = None
-    colors = commands.colors
-    for i, part in enumerate(_COLOR_PARTS):
-        flag, r, g, b = values[19 + 4 * i:23 + 4 * i]
-        setattr(colors, part, (r, g, b) if flag else None)
-    failure = reader.text(MAX_TEXT) or None
-    (count,) = _COUNT.unpack(reader.take(_COUNT.size))
-    if count > MAX_LINES:
-        raise ProtocolError(f"{count} console lines in one answer, over the limit of {MAX_LINES}")
-    lines = [reader.text(MAX_LINE) for _ in range(count)]
+        return None, None, []
+    reader = Reader(data)
+    reader.pos = 1 + _COMMANDS.size
+    fired = None
+    commands.fire_power = None
+    commands.fire_assist_angle = None
+    if extras & _HAS_FIRE:
+        power, has_assist, assist, heading, x, y, bullet_id = _FIRE.unpack(reader.take(_FIRE.size))
+        if math.isfinite(power):
+            commands.fire_power = power
+            commands.fire_assist_angle = assist if has_assist and math.isfinite(assist) else None
+            fired = FiredBullet(heading, x, y, bullet_id)
+    if extras & _HAS_COLORS:
+        values = _COLORS.unpack(reader.take(_COLORS.size))
+        colors = commands.colors
+        for i, part in enumerate(_COLOR_PARTS):
+            flag, r, g, b = values[4 * i:4 * i + 4]
+            setattr(colors, part, (r, g, b) if flag else None)
+    failure = reader.text(MAX_TEXT) if extras & _HAS_FAILURE else None
+    lines = []
+    if extras & _HAS_LINES:
+        (count,) = _COUNT.unpack(reader.take(_COUNT.size))
+        if count > MAX_LINES:
+            raise ProtocolError(f"{count} console lines in one answer, over the limit of {MAX_LINES}")
+        lines = [reader.text(MAX_LINE) for _ in range(count)]
     reader.done()
-    return fired, failure, lines
+    return fired, failure or None, lines
