@@ -38,6 +38,7 @@ from arena.events import (
     WinEvent,
 )
 from arena.geometry import ArenaSpace
+from arena.interrupts import user_interrupted, watching_for_interrupts
 from arena.scoring import RobotResult, RobotStatistics, rank_results, results_table
 from arena.snapshot import BulletSnapshot, RobotSnapshot, TurnSnapshot
 from arena.watchdog import BotTimeout, Watchdog
@@ -307,8 +308,11 @@ class Battle:
         self._observers.append(observer)
 
     def run(self, on_round: Callable[[RoundResult], None] | None = None) -> BattleResults:
-        """Play every round and return the results; ``on_round`` is called as each round ends."""
-        with self._watchdog:
+        """Play every round and return the results; ``on_round`` is called as each round ends.
+
+        A ``KeyboardInterrupt`` raised by a bot's own code is that bot's fault; the user's Ctrl-C stops the battle.
+        """
+        with watching_for_interrupts(), self._watchdog:
             while self.round_num + 1 < self.settings.num_rounds:
                 self.start_round()
                 while not self.round_over:
@@ -365,6 +369,31 @@ class Battle:
                 for robot in self.robots:
                     self._stop_robot(robot)
         self._notify()
+
+    def close(self) -> None:
+        """End every bot still running, as when a battle is dropped before its end; its round is then over.
+
+        A bot's code is ended without its last events (controllers with a ``close()`` method, such as the
+        Robocode-style bots'). Dropping a battle frees its bots too; ``close()`` frees them now.
+        """
+        self.round_over = True
+        robot: _RobotPeer
+        with self._watchdog:
+            for robot in self.robots:
+                if robot.finished:
+                    continue
+                robot.finished = True
+                close = getattr(robot.controller, "close", None)
+                if close is None:
+                    continue
+                self._watchdog.start()
+                try:
+                    close()
+                except BaseException as exc:  # noqa: BLE001 - one bot's last words must not keep the others running
+                    if isinstance(exc, KeyboardInterrupt) and user_interrupted():
+                        raise
+                finally:
+                    self._watchdog.stop()
 
     def finish(self) -> BattleResults:
         """The battle's results (after the last round)."""
@@ -944,7 +973,9 @@ class Battle:
         self._watchdog.start()
         try:
             robot.controller.round_over(events)
-        except BaseException:  # noqa: BLE001 - a bot's last words must not end the battle
+        except BaseException as exc:  # noqa: BLE001 - a bot's last words must not end the battle
+            if isinstance(exc, KeyboardInterrupt) and user_interrupted():
+                raise
             robot.controller.failure = traceback.format_exc()
         finally:
             self._watchdog.stop()

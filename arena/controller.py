@@ -126,7 +126,11 @@ class RobotStatics:
 
 
 class Controller(Protocol):
-    """The engine's side of a robot: it is asked for commands once per turn."""
+    """The engine's side of a robot: it is asked for commands once per turn.
+
+    A controller that runs code between turns (a bot's greenlet) also has ``close()``, which ends that code at
+    once; :meth:`arena.Battle.close` calls it for a battle dropped before its end.
+    """
 
     name: str
     kind: RobotKind

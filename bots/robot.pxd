@@ -36,3 +36,4 @@ cdef class BotController:
     cdef public object _last_events, output
     cdef public bint stopping
     cdef public int bullet_count, _round_num
+    cdef object __weakref__  # its robot and greenlet refer to it weakly

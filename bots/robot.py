@@ -13,6 +13,7 @@ from __future__ import annotations
 import math
 import tempfile
 import traceback
+import weakref
 from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import ClassVar
@@ -31,6 +32,7 @@ from arena.events import (
     ScannedRobotEvent,
     StatusEvent,
 )
+from arena.interrupts import user_interrupted
 from arena.watchdog import BotTimeout
 
 _NO_PRIORITY = -(2**31)
@@ -462,7 +464,8 @@ class Robot:
     # --- the machinery ------------------------------------------------------------------------------------------
     def _attach(self, controller: BotController, statics: RobotStatics, commands: Commands,
                 status: RobotStatus) -> None:
-        self._controller = controller
+        self._controller = weakref.ref(controller)
+        """Weak: the bot's suspended greenlet must not keep its controller alive (see ``BotController``)."""
         self._statics = statics
         self._commands = commands
         self._status = status
@@ -481,15 +484,18 @@ class Robot:
         """End this turn: hand the commands to the engine and process the next turn's events."""
         if self._testing_condition:
             raise RuntimeError("a condition's test() must not take a turn")
-        controller = self._controller
-        if controller.stopping:
+        controller = self._controller()
+        if controller is None or controller.stopping:
             raise _RobotStopped
-        status, events = controller.engine.switch()
+        engine = controller.engine
+        controller = None  # not held while suspended: a dropped battle's controller must be freeable
+        status, events = engine.switch()
         self._status = status
         self._fired_energy = 0.0
         self._fired_heat = 0.0
         self._events.new_turn(status, events)
-        if controller.stopping:
+        controller = self._controller()
+        if controller is None or controller.stopping:
             raise _RobotStopped
 
     def _set_move(self, distance: float) -> None:
@@ -536,9 +542,11 @@ class Robot:
         else:
             heading = status.gun_heading_radians
             commands.fire_assist_angle = None
-        self._controller.bullet_count += 1
-        bullet = Bullet(heading, status.x, status.y, power, self._statics.name,
-                        bullet_id=self._controller.bullet_count)
+        controller = self._controller()
+        if controller is None:
+            raise _RobotStopped
+        controller.bullet_count += 1
+        bullet = Bullet(heading, status.x, status.y, power, self._statics.name, bullet_id=controller.bullet_count)
         commands.fire_power = power
         commands.fire_bullet = bullet
         self._fired_energy += power
@@ -868,7 +876,13 @@ class RateControlRobot(AdvancedRobot):
 
 
 class BotController:
-    """Drives one Robocode-style bot class for the engine: a fresh instance and greenlet every round."""
+    """Drives one Robocode-style bot class for the engine: a fresh instance and greenlet every round.
+
+    The bot's greenlet and robot hold their controller only weakly. greenlet cannot garbage-collect a suspended
+    greenlet, so a strong reference back would keep a battle dropped mid-round alive forever (its controllers,
+    robots and greenlets); this way dropping the controller frees its greenlet, which greenlet ends by raising
+    ``GreenletExit`` in the bot's code. :meth:`close` ends it at once.
+    """
 
     def __init__(self, bot_class: type[Robot], name: str | None = None, entropy: int | None = None) -> None:
         self.bot_class = bot_class
@@ -892,6 +906,8 @@ class BotController:
             # a fresh class per battle: class attributes (Java statics) last one battle, not the whole process
             self._round_class = type(self.bot_class.__name__, (self.bot_class,), {})
         self._round_num = status.round_num
+        if self._greenlet is not None:  # a round left running (its battle was dropped): end it first
+            self.close()
         self.failure = None
         self.stopping = False
         self.bullet_count = 0
@@ -899,29 +915,17 @@ class BotController:
         robot = self._round_class.__new__(self._round_class)
         robot._attach(self, statics, commands, status)
         self.robot = robot
-        self._greenlet = greenlet.greenlet(self._main, parent=self.engine)
-        self._greenlet.switch(status)
+        self._greenlet = greenlet.greenlet(_run_bot, parent=self.engine)
+        self._greenlet.switch(weakref.ref(self), robot, status)
 
-    def _main(self, status: RobotStatus) -> None:
-        robot = self.robot
-        assert robot is not None
-        try:
-            robot.__init__()
-            robot._events.new_turn(status)
-            robot.run()
-            while True:
-                robot.execute_turn()
-        except _RobotStopped:
-            self._deliver_last_events(robot)
-        except BotTimeout:
-            raise
-        except _EventInterrupted:
-            pass
-        except Exception:
-            self.failure = traceback.format_exc()
-        finally:
-            if robot.out.lines:
-                self.output.extend(f"[{self.name}] {line}" for line in robot.out.lines)
+    def close(self) -> None:
+        """End the bot's code now (``GreenletExit`` in it), without delivering events: its battle is dropped."""
+        g = self._greenlet
+        self._greenlet = None
+        self.stopping = True
+        if g is not None and not g.dead:
+            self.engine = g.parent = greenlet.getcurrent()
+            g.kill()
 
     def _deliver_last_events(self, robot: Robot) -> None:
         """After the bot's code has unwound, dispatch what is left (DeathEvent, WinEvent...), as Robocode does."""
@@ -960,3 +964,36 @@ class BotController:
             g.throw(_RobotStopped)
         else:
             g.kill()  # never started: nothing to deliver
+
+
+def _run_bot(link: weakref.ref[BotController], robot: Robot, status: RobotStatus) -> None:
+    """A bot's greenlet: its whole life in one round. Any exception in its code is a fault of that bot.
+
+    ``sys.exit()`` and ``KeyboardInterrupt`` included, unless the interrupt is the user's Ctrl-C
+    (:mod:`arena.interrupts`). The engine's control flow passes: ``BotTimeout`` up to the engine, ``GreenletExit``
+    when greenlet ends a dropped bot.
+    """
+    try:
+        robot.__init__()
+        robot._events.new_turn(status)
+        robot.run()
+        while True:
+            robot.execute_turn()
+    except _RobotStopped:
+        controller = link()
+        if controller is not None:
+            controller._deliver_last_events(robot)
+    except (BotTimeout, greenlet.GreenletExit):
+        raise
+    except _EventInterrupted:
+        pass
+    except BaseException as exc:  # noqa: BLE001 - a bot's sys.exit() or KeyboardInterrupt is its own fault
+        if isinstance(exc, KeyboardInterrupt) and user_interrupted():
+            raise
+        controller = link()
+        if controller is not None:
+            controller.failure = traceback.format_exc()
+    finally:
+        controller = link()
+        if controller is not None and robot.out.lines:
+            controller.output.extend(f"[{controller.name}] {line}" for line in robot.out.lines)

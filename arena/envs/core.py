@@ -270,6 +270,7 @@ class ArenaCore:
         """Start the next round, in a new battle (seeded from ``rng``) if asked or if no round is left."""
         battle = self.battle
         if new_battle or battle is None or battle.round_num + 1 >= battle.settings.num_rounds:
+            self.close()
             battle = self._new_battle(int(rng.integers(2**63)))
         elif not battle.round_over:
             for learner in self.learners.values():
@@ -278,6 +279,12 @@ class ArenaCore:
                 battle.step()
         battle.start_round()
         self.cycles = 0
+
+    def close(self) -> None:
+        """End the current battle's bots (a battle dropped mid-round would hold them until it is freed)."""
+        if self.battle is not None:
+            self.battle.close()
+            self.battle = None
 
     def _new_battle(self, seed: int) -> Battle:
         from bots import make_controllers

@@ -67,7 +67,8 @@ class ArenaRendering:
         return renderer.draw(snapshot, deaths.update(snapshot))
 
     def close(self) -> None:
-        """Close the window of the ``"human"`` render mode."""
+        """End the battle's bots and close the window of the ``"human"`` render mode."""
+        self.core.close()
         if self.render_mode == "human" and self._drawing is not None:
             self._drawing.close()
         self._drawing = None
