@@ -2,8 +2,11 @@
 
 from __future__ import annotations
 
+import contextlib
 import json
+import os
 import sys
+import threading
 from pathlib import Path
 from typing import Annotated, NoReturn
 
@@ -115,6 +118,59 @@ app.command()(experiment_cmd.experiment)
 learn_cmd.register(app)
 
 
+BROKEN_PIPE_EXIT = 128 + 13
+"""The exit code of a command whose reader went away (``| head``): the shell's code for death by SIGPIPE."""
+
+
 def main() -> None:
-    """Entry point of the ``tankarena`` command."""
-    app()
+    """Entry point of the ``tankarena`` command: the app, then an exit that neither a closed stdout nor a thread
+    a bot left running can turn into a traceback or a process that never ends."""
+    try:
+        app()
+        code = 0
+    except SystemExit as exc:
+        code = _exit_code(exc.code)
+    except BrokenPipeError:
+        code = 1
+    if _stdout_broken():
+        code = BROKEN_PIPE_EXIT
+    stray = [t for t in threading.enumerate() if t is not threading.main_thread() and t.is_alive() and not t.daemon]
+    if stray:
+        names = ", ".join(t.name for t in stray)
+        for stream in (sys.stdout, sys.stderr):
+            with contextlib.suppress(OSError, ValueError, AttributeError):  # gone, closed or None
+                stream.flush()
+        with contextlib.suppress(OSError, ValueError):
+            typer.echo(f"warning: a bot left {len(stray)} thread(s) running ({names}): exiting without waiting "
+                       "for them", err=True)
+        os._exit(code)
+    sys.exit(code)
+
+
+def _exit_code(code: object) -> int:
+    """``SystemExit.code`` as a process exit code (a message is printed, as Python does)."""
+    if code is None:
+        return 0
+    if isinstance(code, int):
+        return code
+    with contextlib.suppress(OSError, ValueError):
+        print(code, file=sys.stderr)
+    return 1
+
+
+def _stdout_broken() -> bool:
+    """Whether stdout's reader has gone; if so, stdout becomes /dev/null, so that no later flush can fail."""
+    if type(sys.stdout).__name__ == "PacifyFlushWrapper":  # how click (and typer's copy of it) answer EPIPE
+        broken = True
+    else:
+        try:
+            if sys.stdout is not None:
+                sys.stdout.flush()
+            broken = False
+        except BrokenPipeError:
+            broken = True
+    if broken:
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.__stdout__.fileno())
+        os.close(devnull)
+    return broken

@@ -3,14 +3,42 @@
 from __future__ import annotations
 
 import json
+import os
 import subprocess
 import sys
+from pathlib import Path
 
 from typer.testing import CliRunner
 
 from tankarena.cli import app
 
 runner = CliRunner()
+ROOT = Path(__file__).resolve().parents[1]
+UNRULY_BOTS = """
+import sys
+import threading
+import time
+
+from bots import Robot
+
+
+class Exiter(Robot):
+    def run(self):
+        self.ahead(20)
+        sys.exit(3)
+
+
+class Threader(Robot):
+    def run(self):
+        threading.Thread(target=time.sleep, args=(3600,), name="sleeper").start()
+        while True:
+            self.ahead(20)
+"""
+
+
+def tankarena(*args: str, **kwargs) -> subprocess.CompletedProcess:
+    """The command in a process of its own, as a shell runs it."""
+    return subprocess.run([sys.executable, "-m", "tankarena", *args], cwd=ROOT, timeout=120, **kwargs)
 
 
 def test_battle_prints_robocodes_results_table():
@@ -80,3 +108,41 @@ def test_importing_arena_loads_neither_pygame_nor_torch():
     code = "import sys, arena, bots; print('pygame' in sys.modules, 'torch' in sys.modules)"
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
     assert out.split() == ["False", "False"]
+
+
+def test_a_bot_calling_sys_exit_is_stopped_and_the_battle_prints_its_results(tmp_path):
+    bot = tmp_path / "unruly.py"
+    bot.write_text(UNRULY_BOTS)
+    result = runner.invoke(app, ["battle", f"{bot}:Exiter", "SpinBot", "--rounds", "2", "--seed", "1"])
+    assert result.exit_code == 0, result.output
+    assert result.stdout.splitlines()[2].startswith("1st: SpinBot")
+    assert "warning: Exiter was stopped in round 1" in result.stderr and "SystemExit: 3" in result.stderr
+
+
+def test_a_reader_that_goes_away_ends_the_battle_quietly_with_its_files_written(tmp_path):
+    out = tmp_path / "results.txt"
+    read_end, write_end = os.pipe()
+    os.close(read_end)  # like '| head -1' once head has exited: every write to stdout fails
+    try:
+        done = tankarena("battle", "SpinBot", "Walls", "--rounds", "1", "--seed", "1", "--results", str(out),
+                         stdout=write_end, stderr=subprocess.PIPE, text=True)
+    finally:
+        os.close(write_end)
+    assert done.returncode == 141
+    assert "Traceback" not in done.stderr and "Exception ignored" not in done.stderr
+    assert out.read_text().startswith("Results for 1 rounds")
+
+
+def test_a_thread_a_bot_left_running_does_not_keep_the_command_alive(tmp_path):
+    bot = tmp_path / "unruly.py"
+    bot.write_text(UNRULY_BOTS)
+    done = tankarena("battle", f"{bot}:Threader", "SpinBot", "--rounds", "2", "--seed", "1", capture_output=True,
+                     text=True)
+    assert done.returncode == 0
+    assert done.stdout.startswith("Results for 2 rounds")
+    assert "a bot left 2 thread(s) running (sleeper, sleeper)" in done.stderr
+    done = tankarena("tournament", "SpinBot", f"{bot}:Threader", "--rounds", "1", "--seed", "1", "--backend",
+                     "serial", "--out", str(tmp_path / "tournament"), capture_output=True, text=True)
+    assert done.returncode == 0
+    assert (tmp_path / "tournament" / "summary.json").exists()
+    assert "a bot left 1 thread(s) running" in done.stderr
