@@ -101,7 +101,7 @@ def _load_from_module(module_name: str, class_name: str, spec: str) -> type:
         module = importlib.import_module(module_name)
     except SyntaxError as e:
         raise BotLoadError(_one_line(f"syntax error in module {module_name!r}: {_syntax_detail(e)}")) from e
-    except Exception as e:
+    except (Exception, SystemExit) as e:  # a bot's sys.exit() at import is a broken bot, not an exit
         raise BotLoadError(
             _one_line(f"cannot import module {module_name!r} for bot {spec!r}: {type(e).__name__}: {e}")
         ) from e
@@ -132,7 +132,7 @@ def _load_from_file(path: Path, class_name: str | None, spec: str) -> type:
     except SyntaxError as e:
         del sys.modules[module_name]
         raise BotLoadError(_one_line(f"syntax error in {str(path)!r}: {_syntax_detail(e)}")) from e
-    except Exception as e:
+    except (Exception, SystemExit) as e:  # a bot's sys.exit() at import is a broken bot, not an exit
         del sys.modules[module_name]
         raise BotLoadError(_one_line(f"error while loading {str(path)!r}: {type(e).__name__}: {e}")) from e
     finally:

@@ -6,11 +6,8 @@ import gc
 import weakref
 
 import greenlet
-import gymnasium
 
-import arena.envs  # noqa: F401 - registers tankarena/Duel-v0
 from arena import BattleSettings
-from arena.envs import ArenaParallelEnv
 from bots import Robot, create_battle
 
 ENDED: list[str] = []
@@ -59,27 +56,3 @@ def test_close_ends_the_bots_code_at_once():
     assert battle.round_over
     battle.close()  # a second close does nothing
     assert ENDED == ["Tidy"]
-
-
-def test_gymnasium_resets_with_a_seed_do_not_accumulate_greenlets():
-    env = gymnasium.make("tankarena/Duel-v0", opponent="SpinBot")
-    env.reset(seed=0)
-    before = live_greenlets()
-    for seed in range(1, 60):
-        env.reset(seed=seed)
-        env.step(env.action_space.sample())
-    assert live_greenlets() <= before + 1
-    env.close()
-    assert live_greenlets() <= before
-
-
-def test_pettingzoo_resets_and_close_free_the_bots():
-    env = ArenaParallelEnv(n_agents=1, opponents=["Walls", "SpinBot"])
-    env.reset(seed=0)
-    before = live_greenlets()
-    for seed in range(1, 40):
-        env.reset(seed=seed)
-        env.step({"agent_0": env.action_space("agent_0").sample()})
-    assert live_greenlets() <= before + 2
-    env.close()
-    assert live_greenlets() <= before

@@ -293,3 +293,9 @@ def test_a_bot_file_can_import_its_neighbours(tmp_path) -> None:
     cls = load_bot_class(f"{tmp_path / 'helped_bot.py'}:Helped")
     assert cls.power == 2.5
     assert str(tmp_path) not in sys.path
+
+
+def test_a_bot_file_that_calls_sys_exit_is_a_load_error(tmp_path: Path) -> None:
+    path = write(tmp_path, "quitter.py", "import sys\nsys.exit(3)\n")
+    with pytest.raises(BotLoadError, match="SystemExit: 3"):
+        load_bot_class(f"{path}:Quitter")
