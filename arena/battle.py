@@ -379,9 +379,7 @@ class Battle:
         self.round_over = True
         robot: _RobotPeer
         with self._watchdog:
-            for robot in self.robots:
-                if robot.finished:
-                    continue
+            for robot in self.robots:  # every controller, finished or not: a sandboxed bot's process lives on
                 robot.finished = True
                 close = getattr(robot.controller, "close", None)
                 if close is None:

@@ -138,11 +138,15 @@ def test_a_thread_a_bot_left_running_does_not_keep_the_command_alive(tmp_path):
     bot.write_text(UNRULY_BOTS)
     done = tankarena("battle", f"{bot}:Threader", "SpinBot", "--rounds", "2", "--seed", "1", capture_output=True,
                      text=True)
+    assert done.returncode == 0 and done.stdout.startswith("Results for 2 rounds")  # sandboxed: it died with it
+    done = tankarena("battle", f"{bot}:Threader", "SpinBot", "--rounds", "2", "--seed", "1", "--no-sandbox",
+                     capture_output=True, text=True)
     assert done.returncode == 0
     assert done.stdout.startswith("Results for 2 rounds")
     assert "a bot left 2 thread(s) running (sleeper, sleeper)" in done.stderr
     done = tankarena("tournament", "SpinBot", f"{bot}:Threader", "--rounds", "1", "--seed", "1", "--backend",
-                     "serial", "--out", str(tmp_path / "tournament"), capture_output=True, text=True)
+                     "serial", "--no-sandbox", "--out", str(tmp_path / "tournament"), capture_output=True,
+                     text=True)
     assert done.returncode == 0
     assert (tmp_path / "tournament" / "summary.json").exists()
     assert "a bot left 1 thread(s) running" in done.stderr
