@@ -61,6 +61,7 @@ def battle(
     from arena import BattleSettings
     from bots import create_battle, parse_positions
     from bots.loader import BotLoadError
+    from bots.sandbox import warn_if_partial
 
     if len(bots) < 1:
         fail("name at least one bot, e.g. 'tankarena battle SpinBot Walls'")
@@ -73,6 +74,9 @@ def battle(
                                   turn_time_limit=turn_time_limit or None)
         fixed = parse_positions(positions) if positions else None
         the_battle = create_battle(bots, settings, seed=seed, positions=fixed, sandbox=sandbox)
+        partial = warn_if_partial(bots, sandbox)
+        if partial:
+            typer.echo(f"warning: {partial}", err=True)
     except (BotLoadError, ValueError) as exc:
         fail(str(exc))
     finish_outputs = replay_cmd.live_outputs(the_battle, record, watch, tps)

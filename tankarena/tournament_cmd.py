@@ -60,6 +60,7 @@ def tournament(
              "them in the workers, for your own bots, faster.")] = True,
 ) -> None:
     """Run a tournament: every match's result appended to --out as it ends, then a summary and report."""
+    from bots.sandbox import warn_if_partial
     from tankarena.cli import fail
     from tournaments import RunOptions, run_tournament
     from tournaments.backends import BACKENDS
@@ -93,6 +94,9 @@ def tournament(
         check_bots(config, sandbox)
     except (ValueError, StoreError) as exc:  # BotLoadError is a ValueError
         fail(str(exc))
+    partial = warn_if_partial(list(config.bots), sandbox)
+    if partial:
+        typer.echo(f"warning: {partial}", err=True)
     console = _console()
     where = "in this process" if backend == "serial" else f"on {workers} {backend} worker(s)"
     typer.echo(f"tournament: {config.mode} of {len(config.bots)} bots, {config.rounds} rounds per pairing, "

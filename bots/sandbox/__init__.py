@@ -8,7 +8,20 @@ The child confines itself with Linux's own mechanisms before the bot's code is l
 turn's status, events and commands with it (``bots.sandbox.protocol``) and stops it when a turn runs too long.
 """
 
-from bots.sandbox.confine import Limits, support
+from bots.sandbox.confine import Limits, missing_protections, support
 from bots.sandbox.host import SandboxController, SandboxedBot, SandboxSettings, check_bot
 
-__all__ = ["Limits", "SandboxController", "SandboxSettings", "SandboxedBot", "check_bot", "support"]
+__all__ = ["Limits", "SandboxController", "SandboxSettings", "SandboxedBot", "check_bot", "missing_protections",
+           "support"]
+
+
+def warn_if_partial(specs: list[str], sandbox: bool) -> str | None:
+    """A one-line warning when bots will be sandboxed on a machine that lacks a protection; else None."""
+    from bots.loader import is_code_spec
+
+    if not sandbox or not any(is_code_spec(spec) for spec in specs):
+        return None
+    missing = missing_protections()
+    if not missing:
+        return None
+    return "the sandbox here is partial: a sandboxed bot can still " + "; ".join(missing)

@@ -26,13 +26,17 @@ import os
 import platform
 import resource
 import struct
+import sys
 from collections.abc import Iterable
 from dataclasses import dataclass
 from pathlib import Path
 
+LINUX = sys.platform.startswith("linux")
+"""The sandbox is built on Linux's own mechanisms; elsewhere it is not available."""
 _libc = ctypes.CDLL(None, use_errno=True)
-_libc.syscall.restype = ctypes.c_long
-_libc.prctl.argtypes = [ctypes.c_int, ctypes.c_ulong, ctypes.c_ulong, ctypes.c_ulong, ctypes.c_ulong]
+if LINUX:
+    _libc.syscall.restype = ctypes.c_long
+    _libc.prctl.argtypes = [ctypes.c_int, ctypes.c_ulong, ctypes.c_ulong, ctypes.c_ulong, ctypes.c_ulong]
 
 # prctl options (linux/prctl.h)
 _PR_SET_PDEATHSIG = 1
@@ -136,6 +140,8 @@ class Limits:
 
 def landlock_abi() -> int:
     """The kernel's Landlock ABI version, 0 when it has none (or it is disabled)."""
+    if not LINUX:
+        return 0
     version = _libc.syscall(_SYS_LANDLOCK_CREATE_RULESET, None, ctypes.c_size_t(0),
                             ctypes.c_uint32(_LANDLOCK_CREATE_RULESET_VERSION))
     return max(int(version), 0)
@@ -143,7 +149,7 @@ def landlock_abi() -> int:
 
 def seccomp_usable() -> bool:
     """Whether the seccomp filter can be installed here (x86-64 Linux with seccomp filters)."""
-    if platform.machine() not in ("x86_64", "AMD64"):
+    if not LINUX or platform.machine() not in ("x86_64", "AMD64"):
         return False
     try:
         with open("/proc/self/status", encoding="ascii") as status:
@@ -154,7 +160,20 @@ def seccomp_usable() -> bool:
 
 def support() -> dict[str, bool]:
     """Which layers this machine can apply: {'rlimits', 'capabilities', 'landlock', 'seccomp'} -> available."""
-    return {"rlimits": True, "capabilities": True, "landlock": landlock_abi() > 0, "seccomp": seccomp_usable()}
+    return {"rlimits": LINUX, "capabilities": LINUX, "landlock": landlock_abi() > 0, "seccomp": seccomp_usable()}
+
+
+def missing_protections() -> list[str]:
+    """What a sandboxed bot could still do on this machine, one phrase per missing layer (empty: nothing)."""
+    if not LINUX:
+        return ["everything: the sandbox needs Linux"]
+    layers = support()
+    missing = []
+    if not layers["landlock"]:
+        missing.append("read and write your files (this kernel has no Landlock)")
+    if not layers["seccomp"]:
+        missing.append("use the network and start programs (no seccomp filter off x86-64)")
+    return missing
 
 
 def confine(read_paths: Iterable[Path], read_dirs_only: Iterable[Path], write_dir: Path | None,

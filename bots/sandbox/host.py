@@ -26,7 +26,7 @@ from arena.events import Bullet, Event, RobotStatus
 from arena.watchdog import BotTimeout
 from bots.loader import BotLoadError, split_code_spec
 from bots.sandbox import protocol
-from bots.sandbox.confine import Limits
+from bots.sandbox.confine import LINUX, Limits
 
 _KINDS = list(RobotKind)
 _libc = ctypes.CDLL(None, use_errno=True)
@@ -85,6 +85,9 @@ class SandboxController:
     """
 
     def __init__(self, spec: str, entropy: int | None, hang_timeout: float, settings: SandboxSettings) -> None:
+        if not LINUX:
+            raise BotLoadError(f"cannot sandbox {spec!r}: the sandbox needs Linux; play a bot you trust with "
+                               "--no-sandbox")
         self.spec = spec
         self.settings = settings
         self.hang_timeout = hang_timeout

@@ -251,3 +251,13 @@ class Importer(AdvancedRobot):
     results, controllers = play([spec, "SittingDuck"])
     assert "step 42" in output_of(controllers[0])
     assert not results.faults
+
+
+def test_a_partial_sandbox_is_said_out_loud(monkeypatch: pytest.MonkeyPatch) -> None:
+    import bots.sandbox as sandbox
+
+    monkeypatch.setattr(sandbox, "missing_protections", lambda: ["read and write your files (no Landlock)"])
+    message = sandbox.warn_if_partial(["SpinBot", "their_bot.py"], sandbox=True)
+    assert message is not None and "read and write your files" in message
+    assert sandbox.warn_if_partial(["SpinBot", "Walls"], sandbox=True) is None, "built-ins are not sandboxed"
+    assert sandbox.warn_if_partial(["their_bot.py"], sandbox=False) is None
