@@ -24,12 +24,17 @@ def fail(message: str, code: int = 2) -> NoReturn:
     raise typer.Exit(code)
 
 
-def check_output_path(option: str, path: Path) -> None:
-    """Refuse, before any work, an output file whose folder does not exist or that names a folder."""
+def check_output_path(option: str, path: Path, force: bool | None = None) -> None:
+    """Refuse, before any work, an output file whose folder does not exist, that names a folder or a symbolic
+    link, or (unless ``force`` is True; None: the command has its own rule) that exists already."""
     if not path.parent.is_dir():
         fail(f"{option} {path}: the folder {path.parent} does not exist")
+    if path.is_symlink():
+        fail(f"{option} {path} is a symbolic link; outputs are never written through links: name a plain file")
     if path.is_dir():
         fail(f"{option} {path} is a folder; name a file")
+    if force is False and path.exists():
+        fail(f"{option} {path} exists; add --force to overwrite it, or name another file")
 
 
 @app.command()
@@ -56,6 +61,7 @@ def battle(
         "--sandbox/--no-sandbox",
         help="Play bots from files and modules each in a confined process (the default); --no-sandbox runs "
              "them in this process, for your own bots, faster.")] = True,
+    force: Annotated[bool, typer.Option("--force", help="Overwrite --results and --record files that exist.")] = False,
 ) -> None:
     """Run a headless battle and print Robocode's results table."""
     from arena import BattleSettings
@@ -67,7 +73,7 @@ def battle(
         fail("name at least one bot, e.g. 'tankarena battle SpinBot Walls'")
     for option, path in (("--results", results), ("--record", record)):
         if path is not None:
-            check_output_path(option, path)
+            check_output_path(option, path, force)
     try:
         settings = BattleSettings(width=width, height=height, num_rounds=rounds, gun_cooling_rate=gun_cooling_rate,
                                   inactivity_time=inactivity_time, hide_enemy_names=hide_enemy_names,

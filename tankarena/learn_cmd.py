@@ -277,6 +277,8 @@ def train_nn(
 
     torch.set_num_threads(1)  # the nets are tiny: one thread is faster, and the machine is shared
     _check_outputs(out, metrics, cv_table)
+    if out.exists() and not resume:
+        _fail(f"{out} exists: continue its refinement with --resume, or name a new --out")
     _check_opponent(opponent)
     metrics = metrics or out.with_suffix(".csv")
     cv_table = cv_table or out.with_suffix(".cv.csv")

@@ -150,3 +150,23 @@ def test_a_thread_a_bot_left_running_does_not_keep_the_command_alive(tmp_path):
     assert done.returncode == 0
     assert (tmp_path / "tournament" / "summary.json").exists()
     assert "a bot left 1 thread(s) running" in done.stderr
+
+
+def test_existing_outputs_are_kept_unless_forced_and_links_are_never_followed(tmp_path):
+    results = tmp_path / "results.txt"
+    results.write_text("an earlier battle\n")
+    args = ["battle", "SpinBot", "Walls", "--rounds", "1", "--seed", "1", "--results", str(results)]
+    refused = runner.invoke(app, args)
+    assert refused.exit_code == 2 and "exists; add --force" in refused.output
+    assert results.read_text() == "an earlier battle\n"
+    forced = runner.invoke(app, [*args, "--force"])
+    assert forced.exit_code == 0, forced.output
+    assert results.read_text().startswith("Results for")
+    target = tmp_path / "precious.txt"
+    target.write_text("keep me\n")
+    link = tmp_path / "link.txt"
+    link.symlink_to(target)
+    for option in ("--results", "--record"):
+        linked = runner.invoke(app, ["battle", "SpinBot", "Walls", "--rounds", "1", option, str(link), "--force"])
+        assert linked.exit_code == 2 and "symbolic link" in linked.output
+    assert target.read_text() == "keep me\n"

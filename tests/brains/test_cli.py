@@ -31,6 +31,10 @@ def test_train_resume_pretrain_refine_and_compare(tmp_path) -> None:
     assert brain.rounds_trained == 3 and len(brain.pretraining["rows"]) == 2
     assert (tmp_path / "m.cv.csv").read_text().startswith("hidden,learning_rate,momentum")
     assert QNetworkBrain.load(tmp_path / "m.pretrained.pt").rounds_trained == 0
+    before = model.read_bytes()
+    result = runner.invoke(app, ["train", "nn", "--from-lut", str(table), "--rounds", "3", "--out", str(model)])
+    assert result.exit_code != 0 and "exists" in result.output and "--resume" in result.output
+    assert model.read_bytes() == before, "an existing model is kept"
 
     result = runner.invoke(app, ["compare", f"lut:{table}", f"nn:{model}", "--opponent", "SittingDuck",
                                  "--rounds", "3", "--seed", "2", "--report", str(report)])
