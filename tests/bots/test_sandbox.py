@@ -261,3 +261,24 @@ def test_a_partial_sandbox_is_said_out_loud(monkeypatch: pytest.MonkeyPatch) -> 
     assert message is not None and "read and write your files" in message
     assert sandbox.warn_if_partial(["SpinBot", "Walls"], sandbox=True) is None, "built-ins are not sandboxed"
     assert sandbox.warn_if_partial(["their_bot.py"], sandbox=False) is None
+
+
+def test_a_bot_that_patches_the_samples_cannot_change_other_matches(tmp_path: Path) -> None:
+    from tournaments import RunOptions, TournamentConfig, run_tournament
+    from tournaments.store import ResultStore
+
+    patcher = tmp_path / "patcher.py"
+    patcher.write_text(
+        "import bots.samples.walls as walls\n"
+        "from bots import Robot\n"
+        "walls.Walls.run = lambda self: None   # in the process that loads it, Walls would never move or fire\n"
+        "class Patcher(Robot):\n"
+        "    def run(self):\n"
+        "        while True:\n"
+        "            self.ahead(10)\n")
+    config = TournamentConfig(("Walls", "SpinBot", str(patcher)), rounds=1, seed=3, width=400, height=400,
+                              turn_time_limit=None)
+    run_tournament(config, tmp_path / "out", RunOptions(backend="serial"))
+    record = next(r for r in ResultStore.open(tmp_path / "out").records() if str(patcher) not in r.bots)
+    walls = record.bots.index("Walls")
+    assert record.totals[walls].bullet_damage > 0, "Walls played as itself: the patch stayed in the sandbox"
