@@ -20,6 +20,7 @@ import arena  # noqa: F401 - imported before confinement, with everything a bot 
 import bots
 import bots.samples  # noqa: F401
 from arena.controller import Commands, RobotKind
+from arena.events import RobotStatus
 from bots.sandbox import protocol
 from bots.sandbox.confine import Limits, confine
 
@@ -141,9 +142,10 @@ class _Player:
     def serve(self) -> None:
         while True:
             try:
-                message = pickle.loads(protocol.read_message(self.read_fd))
+                raw = protocol.read_message(self.read_fd)
             except EOFError:
                 return
+            message = ("think",) if raw[:1] == protocol.THINK else pickle.loads(raw)
             op = message[0]
             if op == "close":
                 return
@@ -155,9 +157,8 @@ class _Player:
                     self._apply(state)
                     self.controller.start_round(statics, self.commands, status)
                 elif op == "think":
-                    _, status, events, state, updates = message
-                    self._apply(state)
-                    self.controller.think(status, self._own_bullets(events, updates))
+                    status, events, updates = protocol.unpack_turn(raw, self.commands)
+                    self.controller.think(RobotStatus._make(status), self._own_bullets(events, updates))
                 elif op == "over":
                     _, events, updates = message
                     self.controller.round_over(self._own_bullets(events, updates))

@@ -164,7 +164,8 @@ class SandboxController:
             self._data_dir = statics.data_dir or Path(tempfile.gettempdir()) / "tankarena-data" / self.name
             _copy_files(self._data_dir, self._private)
         self._statics = statics
-        self._call(("start", dataclasses.replace(statics, data_dir=self._private), _state(commands), status))
+        self._call(pickle.dumps(("start", dataclasses.replace(statics, data_dir=self._private), _state(commands),
+                                 status)))
 
     def think(self, status: RobotStatus, events: Sequence[Event]) -> None:
         self.begin_think(status, events)
@@ -174,14 +175,14 @@ class SandboxController:
         """Send the turn to the bot's process; it thinks while the engine goes on (see ``end_think``)."""
         commands = self._commands
         assert commands is not None
-        self._begin(("think", status, list(events), _state(commands), self._bullet_updates()))
+        self._begin(protocol.pack_turn(status, commands, list(events), self._bullet_updates()))
 
     def end_think(self) -> None:
         """Wait for the bot's commands; raises BotTimeout if its turn runs too long."""
         self._end()
 
     def round_over(self, events: Sequence[Event]) -> None:
-        self._call(("over", list(events), self._bullet_updates()))
+        self._call(pickle.dumps(("over", list(events), self._bullet_updates())))
 
     # --- the process ----------------------------------------------------------------------------------------
     def close(self) -> None:
@@ -196,18 +197,18 @@ class SandboxController:
         self._finalizer()
         self._log.close()
 
-    def _call(self, message: tuple) -> None:
+    def _call(self, message: bytes) -> None:
         self._begin(message)
         self._end()
 
-    def _begin(self, message: tuple) -> None:
+    def _begin(self, message: bytes) -> None:
         self.turn_cpu_time = None
         self._started = self._cpu()
         self._pending = self._gone is None
         if not self._pending:
             return
         try:
-            self._send(pickle.dumps(message, protocol=pickle.HIGHEST_PROTOCOL), self.hang_timeout)
+            self._send(message, self.hang_timeout)
         except BotTimeout as exc:
             self._gone = f"the bot's process was stopped: it {exc}"
             self._pending = False

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import math
 import os
+import pickle
 import struct
 
 from arena.controller import Commands
@@ -24,6 +25,11 @@ MAX_LINES = 100
 
 LOADED, LOAD_FAILED, COMMANDS = b"L", b"E", b"C"
 """The tags of the child's answers: bot loaded, bot failed to load, commands (after a turn or a round's end)."""
+THINK = b"T"
+"""The tag of the engine's turn message; its other messages are pickles (which never start with this byte)."""
+# the robot's status (12 floats, 5 integers), then the engine's command set as the turn left it: remaining move
+# and turns, max velocity and turn rate (6 floats) and the four adjust flags and scan
+_TURN = struct.Struct("<12d5q6d5B")
 
 _HEADER = struct.Struct("<I")
 _LOADED = struct.Struct("<B")
@@ -66,6 +72,36 @@ def read_message(fd: int, limit: int | None = None) -> bytes:
     if limit is not None and size > limit:
         raise ProtocolError(f"a {size}-byte message, over the {limit}-byte limit")
     return read_exact(fd, size)
+
+
+def pack_turn(status: tuple, commands: Commands, events: list, updates: list) -> bytes:
+    """The engine's turn message: status and command set in binary, events and bullet updates pickled if any."""
+    c = commands
+    head = THINK + _TURN.pack(*status, c.distance_remaining, c.body_turn_remaining, c.gun_turn_remaining,
+                              c.radar_turn_remaining, c.max_velocity, c.max_turn_rate, c.adjust_gun_for_body_turn,
+                              c.adjust_radar_for_body_turn, c.adjust_radar_for_gun_turn,
+                              c.adjust_radar_for_body_turn_set, c.scan)
+    if events or updates:
+        return head + pickle.dumps((events, updates), protocol=pickle.HIGHEST_PROTOCOL)
+    return head
+
+
+def unpack_turn(message: bytes, commands: Commands) -> tuple[tuple, list, list]:
+    """(status fields, events, bullet updates) of a turn message, the command set copied into ``commands``."""
+    values = _TURN.unpack_from(message, 1)
+    c = commands
+    (c.distance_remaining, c.body_turn_remaining, c.gun_turn_remaining, c.radar_turn_remaining, c.max_velocity,
+     c.max_turn_rate) = values[17:23]
+    c.adjust_gun_for_body_turn = values[23] != 0
+    c.adjust_radar_for_body_turn = values[24] != 0
+    c.adjust_radar_for_gun_turn = values[25] != 0
+    c.adjust_radar_for_body_turn_set = values[26] != 0
+    c.scan = values[27] != 0
+    c.fire_power = c.fire_assist_angle = c.fire_bullet = None  # the engine took the shot, if any
+    if len(message) > 1 + _TURN.size:
+        events, updates = pickle.loads(message[1 + _TURN.size:])
+        return values[:17], events, updates
+    return values[:17], [], []
 
 
 # --- the child's side ---------------------------------------------------------------------------------------
