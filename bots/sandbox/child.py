@@ -96,6 +96,8 @@ def main(read_fd: int, write_fd: int) -> int:
     hello = pickle.loads(protocol.read_message(read_fd))
     spec: str = hello["spec"]
     data_dir = Path(hello["data_dir"])
+    os.chdir(data_dir)
+    os.environ.update(HOME=str(data_dir), TMPDIR=str(data_dir))
     readable, listable = bot_paths(spec)
     listable += [Path(os.path.dirname(m.__file__)).parent for m in (arena, bots)]
     try:

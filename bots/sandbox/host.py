@@ -12,7 +12,6 @@ import shutil
 import signal
 import stat
 import subprocess
-import sys
 import tempfile
 import time
 import weakref
@@ -20,13 +19,13 @@ from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 
-import bots
 from arena.controller import Commands, RobotKind, RobotStatics
 from arena.events import Bullet, Event, RobotStatus
 from arena.watchdog import BotTimeout
 from bots.loader import BotLoadError, split_code_spec
 from bots.sandbox import protocol
 from bots.sandbox.confine import LINUX, Limits
+from bots.sandbox.zygote import ForkedProcess, fork_server
 
 _KINDS = list(RobotKind)
 _libc = ctypes.CDLL(None, use_errno=True)
@@ -111,15 +110,14 @@ class SandboxController:
         self._log = tempfile.TemporaryFile()  # noqa: SIM115 - lives as long as the process; closed in close()
         to_child_r, self._to_child = os.pipe()
         self._from_child, from_child_w = os.pipe()
-        root = Path(bots.__file__).resolve().parent.parent
-        env = {"PATH": "/usr/bin:/bin", "LANG": "C.UTF-8", "PYTHONPATH": str(root), "PYTHONHASHSEED": "0",
-               "PYTHONDONTWRITEBYTECODE": "1", "OPENBLAS_NUM_THREADS": "1", "OMP_NUM_THREADS": "1",
-               "HOME": str(self._private), "TMPDIR": str(self._private)}
         try:
-            self._process = subprocess.Popen(
-                [sys.executable, "-s", "-m", "bots.sandbox.child", str(to_child_r), str(from_child_w)],
-                pass_fds=(to_child_r, from_child_w), stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL,
-                stderr=self._log, cwd=self._private, env=env, start_new_session=True)
+            server = fork_server()
+            self._process = ForkedProcess(server, server.spawn(to_child_r, from_child_w, self._log.fileno()))
+        except OSError as exc:
+            for fd in (self._to_child, self._from_child):
+                os.close(fd)
+            shutil.rmtree(self._private, ignore_errors=True)
+            raise BotLoadError(f"cannot start a sandbox for {spec!r}: {exc}") from None
         finally:
             os.close(to_child_r)
             os.close(from_child_w)
@@ -392,16 +390,13 @@ def _cpu_clock(pid: int) -> int | None:
     return clock.value
 
 
-def _kill(process: subprocess.Popen) -> None:
+def _kill(process: ForkedProcess) -> None:
     if process.poll() is None:
-        try:
-            os.killpg(process.pid, signal.SIGKILL)
-        except OSError:
-            process.kill()
+        process.kill()
         process.wait()
 
 
-def _reap(process: subprocess.Popen, to_child: int, from_child: int, private: Path) -> None:
+def _reap(process: ForkedProcess, to_child: int, from_child: int, private: Path) -> None:
     _kill(process)
     for fd in (to_child, from_child):
         with contextlib.suppress(OSError):
