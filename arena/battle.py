@@ -13,7 +13,6 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from math import atan2, cos, fmod, hypot, isnan, sin, tan
 from pathlib import Path
-from time import perf_counter
 
 import numpy as np
 
@@ -38,7 +37,7 @@ from arena.events import (
     WinEvent,
 )
 from arena.geometry import ArenaSpace
-from arena.scoring import RobotResult, RobotStatistics, rank_results, results_table
+from arena.scoring import RobotResult, RobotStatistics, rank_results, results_table, skipped_turns_line
 from arena.snapshot import BulletSnapshot, RobotSnapshot, TurnSnapshot
 from arena.watchdog import BotTimeout, Watchdog
 
@@ -59,6 +58,8 @@ _INACTIVITY_ZAP = rules.INACTIVITY_ZAP
 _BULLET_EXPLOSION_TURNS = rules.BULLET_EXPLOSION_TURNS
 _MAX_EVENT_QUEUE = rules.MAX_EVENT_QUEUE
 _new_tuple = tuple.__new__
+_TRACEBACK_FRAMES = 30
+"""Innermost frames kept of a bot's traceback (a runaway recursion has millions)."""
 
 
 @dataclass(frozen=True, slots=True)
@@ -78,12 +79,18 @@ class BattleSettings:
     hide_enemy_names: bool = False
     """Robots see anonymous names for their enemies."""
     turn_time_limit: float | None = 0.1
-    """Seconds a robot may think per turn before it skips turns (10x on a round's first turn); None: no limit.
+    """Seconds of CPU time a robot may think per turn before it skips turns (10x on a round's first turn); None: no
+    limit.
 
-    Generous by default (sample bots need ~0.02 ms) so that load on a shared machine cannot make a seeded battle
-    differ; Robocode's own limit is measured per machine (about 6.5 ms here)."""
+    CPU time of the thread that runs the bot (or what its controller reports as ``turn_cpu_time``), not wall time:
+    load on the machine or a stopped process cannot make a seeded battle differ. Generous by default (sample bots
+    need ~0.02 ms); Robocode's own limit is measured per machine (about 6.5 ms here)."""
     hang_timeout: float = 1.0
-    """Seconds of bot code in one turn after which the bot is stopped and disabled."""
+    """Seconds of CPU time of bot code in one turn after which the bot is stopped and disabled (a fault 'hang')."""
+    hang_wall_timeout: float | None = None
+    """The hang watchdog's wall-clock backstop, for a bot that sleeps or blocks (uses no CPU): seconds of wall time
+    in one turn after which it is stopped too; None: 10 x ``hang_timeout``. Also the CPU time after which a bot stuck
+    in C code (which no in-process watchdog can interrupt) ends the process (see ``arena.watchdog``)."""
     max_turns_per_round: int | None = None
     """A safety cap on a round's length; Robocode has none (the inactivity rule ends every round)."""
     victory_lap_turns: int = rules.TURNS_AFTER_ROUND_END
@@ -108,8 +115,17 @@ class BattleSettings:
             raise ValueError(f"the turn time limit must be a positive number of seconds, not {self.turn_time_limit}")
         if not (self.hang_timeout > 0 and math.isfinite(self.hang_timeout)):
             raise ValueError(f"the hang timeout must be a positive number of seconds, not {self.hang_timeout}")
+        if self.hang_wall_timeout is not None and not (self.hang_wall_timeout > 0
+                                                       and math.isfinite(self.hang_wall_timeout)):
+            raise ValueError(f"the hang watchdog's wall-clock backstop must be a positive number of seconds, not "
+                             f"{self.hang_wall_timeout}")
         if self.max_turns_per_round is not None and self.max_turns_per_round < 1:
             raise ValueError(f"a round needs at least one turn, not max_turns_per_round={self.max_turns_per_round}")
+
+    @property
+    def hang_backstop(self) -> float:
+        """Seconds of wall time after which a bot's turn is stopped even if it used little CPU."""
+        return 10 * self.hang_timeout if self.hang_wall_timeout is None else self.hang_wall_timeout
 
 
 @dataclass(frozen=True, slots=True)
@@ -154,6 +170,10 @@ class BattleResults:
     def table(self) -> str:
         """Robocode's results-file text."""
         return results_table(self.robots, self.settings.num_rounds)
+
+    def skipped_turns_line(self) -> str | None:
+        """The robots that skipped turns, and how many, as a line to print under the table (None: none did)."""
+        return skipped_turns_line(self.robots)
 
     def to_dict(self) -> dict:
         """Machine-readable results: per robot the score components and placings, per round the winner."""
@@ -297,7 +317,7 @@ class Battle:
         self._halting = False
         self._uniforms: list[float] = []
         self._uniform_pos = 0
-        self._watchdog = Watchdog(settings.hang_timeout)
+        self._watchdog = Watchdog(settings.hang_timeout, settings.hang_backstop)
         self._observers: list[Callable[[TurnSnapshot], None]] = []
         self._bullet_ids = 0
 
@@ -880,6 +900,7 @@ class Battle:
             if robot.busy_turns > 0:
                 robot.busy_turns -= 1
                 robot.skipped_turns += 1
+                robot.stats.skipped_turns += 1
                 self._add_event(robot, SkippedTurnEvent(time=self.time, skipped_turn=self.time))
                 if robot.skipped_turns > rules.MAX_SKIPPED_TURNS:
                     self._punish(robot, "skipped-turns",
@@ -892,28 +913,39 @@ class Battle:
 
     def _call_controller(self, robot: _RobotPeer, call: Callable[..., None], args: tuple,
                          first_turn: bool) -> None:
-        """Run a robot's code with the watchdog armed; turn its faults into disabling, not crashes."""
+        """Run a robot's code with the watchdog armed; turn its faults into disabling, not crashes.
+
+        The turn time limit counts the CPU time of the call (``turn_cpu_time`` when the controller reports it).
+        """
         controller = robot.controller
         watchdog = self._watchdog
-        started = watchdog.start()
+        watchdog.start(robot.name)
         try:
-            call(*args)
-        except BotTimeout as exc:
-            self._punish(robot, "hang", f"{robot.name} {exc}")
+            try:
+                call(*args)
+            except BotTimeout as exc:
+                if watchdog.tripped is None:  # raised by the bot itself, not by the watchdog
+                    controller.failure = f"{type(exc).__name__}: {exc}"
+            except Exception:
+                controller.failure = traceback.format_exc(limit=-_TRACEBACK_FRAMES)
+            finally:
+                used = watchdog.stop()
+        except BotTimeout:  # raised as the bot handed back control, before the watchdog was told
+            used = watchdog.stop()
+        if watchdog.tripped is not None:
+            self._punish(robot, "hang", f"{robot.name} {watchdog.tripped}")
             return
-        except Exception:
-            controller.failure = traceback.format_exc()
-        finally:
-            watchdog.stop()
-        elapsed = perf_counter() - started
         if controller.failure is not None:
             self._disable(robot, controller.failure)
             return
         limit = self.settings.turn_time_limit
         if limit is not None:
+            reported = getattr(controller, "turn_cpu_time", None)
+            if reported is not None:
+                used = reported
             allowance = limit * (10 if first_turn or self.time <= 1 else 1)
-            if elapsed > allowance:
-                robot.busy_turns = int(elapsed / limit)
+            if used > allowance:
+                robot.busy_turns = int(used / limit)
             else:
                 robot.skipped_turns = 0
 
@@ -941,13 +973,23 @@ class Battle:
         robot.finished = True
         events = robot.events
         robot.events = []
-        self._watchdog.start()
+        watchdog = self._watchdog
+        watchdog.start(robot.name)
         try:
-            robot.controller.round_over(events)
-        except BaseException:  # noqa: BLE001 - a bot's last words must not end the battle
-            robot.controller.failure = traceback.format_exc()
-        finally:
-            self._watchdog.stop()
+            try:
+                robot.controller.round_over(events)
+            except BotTimeout:
+                pass
+            except BaseException:  # noqa: BLE001 - a bot's last words must not end the battle
+                robot.controller.failure = traceback.format_exc(limit=-_TRACEBACK_FRAMES)
+            finally:
+                watchdog.stop()
+        except BotTimeout:  # raised as the bot handed back control, before the watchdog was told
+            watchdog.stop()
+        if watchdog.tripped is not None:
+            self.faults.append(BotFault(self.round_num, self.time, robot.name, "hang",
+                                        f"{robot.name} {watchdog.tripped} (in its last event handlers)"))
+            robot.controller.failure = None
         if robot.controller.failure is not None:
             self.faults.append(BotFault(self.round_num, self.time, robot.name, "exception",
                                         robot.controller.failure))

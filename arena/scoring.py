@@ -31,6 +31,8 @@ class RobotStatistics:
     damage_dealt: dict[str, float] = field(default_factory=lambda: defaultdict(float))
     is_active: bool = True
     """False once the robot was halted for bad behaviour: it then scores nothing for the round."""
+    skipped_turns: int = 0
+    """Turns the robot skipped over the battle, for thinking longer than the turn time limit."""
 
     def reset_round(self) -> None:
         """Start a new round's score."""
@@ -115,6 +117,8 @@ class RobotResult:
     firsts: int
     seconds: int
     thirds: int
+    skipped_turns: int = 0
+    """Turns skipped over the battle for thinking longer than the turn time limit (not one of Robocode's columns)."""
 
     def to_dict(self) -> dict[str, float | int | str]:
         """The row as a plain dict (for JSON)."""
@@ -131,7 +135,7 @@ def rank_results(stats: list[RobotStatistics]) -> list[RobotResult]:
         while place < len(rows) and totals[place] == totals[index]:
             place += 1
         results.append(RobotResult(place, stat.name, totals[index], *(stat.totals[c] for c in SCORE_COLUMNS),
-                                   stat.firsts, stat.seconds, stat.thirds))
+                                   stat.firsts, stat.seconds, stat.thirds, stat.skipped_turns))
     return results
 
 
@@ -165,3 +169,9 @@ def results_table(results: list[RobotResult], num_rounds: int) -> str:
                  str(r.firsts), str(r.seconds), str(r.thirds)]
         lines.append("\t".join(cells) + "\t")
     return "\n".join(lines) + "\n"
+
+
+def skipped_turns_line(results: list[RobotResult]) -> str | None:
+    """'Skipped turns: Slow 31, Busy 2' for the robots that skipped any (the results file has no such column)."""
+    skipped = [f"{r.name} {r.skipped_turns}" for r in results if r.skipped_turns]
+    return "Skipped turns: " + ", ".join(skipped) if skipped else None

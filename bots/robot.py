@@ -35,6 +35,8 @@ from arena.watchdog import BotTimeout
 
 _NO_PRIORITY = -(2**31)
 _MAX_EVENT_AGE = rules.MAX_EVENT_AGE
+_TRACEBACK_FRAMES = 30
+"""Innermost frames kept of a failing bot's traceback (a runaway recursion has thousands)."""
 _getcurrent = greenlet.getcurrent
 
 
@@ -918,7 +920,7 @@ class BotController:
         except _EventInterrupted:
             pass
         except Exception:
-            self.failure = traceback.format_exc()
+            self.failure = traceback.format_exc(limit=-_TRACEBACK_FRAMES)
         finally:
             if robot.out.lines:
                 self.output.extend(f"[{self.name}] {line}" for line in robot.out.lines)

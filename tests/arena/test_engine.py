@@ -181,10 +181,14 @@ class Looper(AdvancedRobot):
             pass
 
 
-class Sleeper(AdvancedRobot):
+class Thinker(AdvancedRobot):
+    """Uses 50 ms of CPU time every turn."""
+
     def run(self):
         while True:
-            time.sleep(0.03)
+            start = time.thread_time()
+            while time.thread_time() - start < 0.05:
+                pass
             self.execute()
 
 
@@ -206,10 +210,15 @@ def test_an_endless_loop_is_stopped_within_about_a_second():
 
 
 def test_a_slow_bot_skips_turns_and_is_halted_after_30():
-    battle = create_battle([Sleeper, Duck], BattleSettings(num_rounds=1, turn_time_limit=0.02), seed=1)
+    battle = create_battle([Thinker, Duck], BattleSettings(num_rounds=1, turn_time_limit=0.01), seed=1)
     results = battle.run()
     assert [f.reason for f in results.faults] == ["skipped-turns"]
     assert results.robots[0].name == "Duck"
+    thinker = next(r for r in results.robots if r.name == "Thinker")
+    assert thinker.skipped_turns > rules.MAX_SKIPPED_TURNS
+    assert results.to_dict()["robots"][1]["skipped_turns"] == thinker.skipped_turns
+    assert results.skipped_turns_line() == f"Skipped turns: Thinker {thinker.skipped_turns}"
+    assert "Skipped" not in results.table()  # Robocode's results file keeps its columns
 
 
 class NaNBot(AdvancedRobot):
