@@ -126,7 +126,14 @@ class RobotStatics:
 
 
 class Controller(Protocol):
-    """The engine's side of a robot: it is asked for commands once per turn."""
+    """The engine's side of a robot: it is asked for commands once per turn.
+
+    The engine times every call: the turn time limit (``BattleSettings.turn_time_limit``) counts the CPU time the
+    battle's thread spent in the call, and the hang watchdog (``arena.watchdog``) its CPU time with a wall-clock
+    backstop. A controller that runs its robot elsewhere (a sandbox process) may have an attribute
+    ``turn_cpu_time``: when it is not None after a call, it is the CPU seconds the robot used in that call, and the
+    turn time limit counts it instead of the engine's own measurement.
+    """
 
     name: str
     kind: RobotKind

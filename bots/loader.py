@@ -4,15 +4,17 @@ from __future__ import annotations
 
 import hashlib
 import importlib
+import importlib.abc
 import importlib.util
 import inspect
 import sys
 from pathlib import Path
 from types import ModuleType
 
+from arena.watchdog import BotTimeout, Watchdog
 from bots.samples import SAMPLE_BOTS
 
-__all__ = ["BotLoadError", "load_bot_class"]
+__all__ = ["BotLoadError", "load_bot_class", "loads_afresh"]
 
 # Modules loaded from files live under this prefix, one name per resolved path.
 FILE_MODULE_PREFIX = "tankarena_bot_files"
@@ -32,8 +34,32 @@ The loader looks the function up by name only when such a spec is given, so ``bo
 (the dependencies still point one way: arena <- bots <- brains)."""
 
 
-def load_bot_class(spec: str) -> type:
-    """Load the bot class named by `spec`: a built-in name, `file.py[:Class]` or `package.module:Class`."""
+LOAD_TIME_LIMIT = 20.0
+"""Seconds of CPU time a bot's module may take to load (its module body runs under the hang watchdog; the
+wall-clock backstop is 3 times as long)."""
+
+
+def load_bot_class(spec: str, time_limit: float = LOAD_TIME_LIMIT) -> type:
+    """Load the bot class named by `spec`: a built-in name, `file.py[:Class]` or `package.module:Class`.
+
+    A file or a ``package.module`` is executed afresh at each call (a new module object, so a bot's module-level
+    state starts over), within ``time_limit`` seconds of CPU time.
+    """
+    watchdog = Watchdog(time_limit, 3 * time_limit)
+    with watchdog:
+        return _load(spec, watchdog)
+
+
+def loads_afresh(spec: str) -> bool:
+    """Whether `spec` names a file or module bot, which :func:`load_bot_class` executes anew at each call."""
+    text = spec.strip()
+    prefix, colon, _ = text.partition(":")
+    if colon and prefix.strip().casefold() in SPEC_PREFIXES:
+        return False
+    return text.endswith(".py") or ":" in text
+
+
+def _load(spec: str, watchdog: Watchdog) -> type:
     text = spec.strip()
     if not text:
         raise BotLoadError(f"empty bot spec; built-in bots: {_builtin_list()}")
@@ -42,11 +68,11 @@ def load_bot_class(spec: str) -> type:
         return _load_prefixed(prefix.strip().casefold(), rest, spec)
     file_part, colon, class_name = text.rpartition(":")
     if colon and file_part.endswith(".py"):
-        return _load_from_file(Path(file_part), class_name.strip() or None, spec)
+        return _load_from_file(Path(file_part), class_name.strip() or None, spec, watchdog)
     if text.endswith(".py"):
-        return _load_from_file(Path(text), None, spec)
+        return _load_from_file(Path(text), None, spec, watchdog)
     if colon:
-        return _load_from_module(file_part.strip(), class_name.strip(), spec)
+        return _load_from_module(file_part.strip(), class_name.strip(), spec, watchdog)
     return _load_builtin(text)
 
 
@@ -93,14 +119,19 @@ def _load_builtin(name: str) -> type:
     return _load_from_module(module_name, class_name, name)
 
 
-def _load_from_module(module_name: str, class_name: str, spec: str) -> type:
-    """Import `module_name` and return its bot class `class_name`."""
+def _load_from_module(module_name: str, class_name: str, spec: str, watchdog: Watchdog | None = None) -> type:
+    """Import `module_name` and return its bot class `class_name`; with a watchdog, a fresh copy of the module."""
     if not module_name or not class_name:
         raise BotLoadError(f"bad bot spec {spec!r}: expected package.module:ClassName")
     try:
-        module = importlib.import_module(module_name)
+        if watchdog is None:
+            module = importlib.import_module(module_name)
+        else:
+            module = _fresh_module(module_name, watchdog)
     except SyntaxError as e:
         raise BotLoadError(_one_line(f"syntax error in module {module_name!r}: {_syntax_detail(e)}")) from e
+    except BotLoadError:
+        raise
     except Exception as e:
         raise BotLoadError(
             _one_line(f"cannot import module {module_name!r} for bot {spec!r}: {type(e).__name__}: {e}")
@@ -108,7 +139,43 @@ def _load_from_module(module_name: str, class_name: str, spec: str) -> type:
     return _pick_class(module, class_name, f"module {module_name!r}")
 
 
-def _load_from_file(path: Path, class_name: str | None, spec: str) -> type:
+def _fresh_module(module_name: str, watchdog: Watchdog) -> ModuleType:
+    """A new copy of `module_name`, executed now (its package and the modules it imports are the usual ones)."""
+    found = importlib.util.find_spec(module_name)
+    if found is None or found.loader is None:
+        raise ModuleNotFoundError(f"No module named {module_name!r}")
+    module = importlib.util.module_from_spec(found)
+    previous = sys.modules.get(module_name)
+    sys.modules[module_name] = module  # while it runs, as for an import (dataclasses look their module up)
+    try:
+        _run_module_body(found.loader, module, f"module {module_name!r}", watchdog)
+    finally:
+        if previous is None:
+            sys.modules.pop(module_name, None)
+        else:
+            sys.modules[module_name] = previous
+    return module
+
+
+def _run_module_body(loader: importlib.abc.Loader, module: ModuleType, where: str, watchdog: Watchdog) -> None:
+    """Execute a bot's module body under the watchdog: one that never ends is a BotLoadError, not a hang."""
+    watchdog.start(where)
+    try:
+        try:
+            loader.exec_module(module)
+        except BotTimeout:
+            if watchdog.tripped is None:
+                raise
+        finally:
+            watchdog.stop()
+    except BotTimeout:  # raised as the module body ended, before the watchdog was told
+        watchdog.stop()
+    if watchdog.tripped is not None:
+        raise BotLoadError(f"{where} did not finish loading: its module body {watchdog.tripped} (an endless loop at "
+                           f"module level?)")
+
+
+def _load_from_file(path: Path, class_name: str | None, spec: str, watchdog: Watchdog) -> type:
     """Execute the Python file `path` as a fresh module and return its bot class."""
     if not path.is_file():
         where = "a directory, not a file" if path.is_dir() else "no such file"
@@ -128,7 +195,10 @@ def _load_from_file(path: Path, class_name: str | None, spec: str) -> type:
     if added:
         sys.path.insert(0, folder)  # so a bot can import the modules that sit next to it, as on Robocode's path
     try:
-        module_spec.loader.exec_module(module)
+        _run_module_body(module_spec.loader, module, repr(str(path)), watchdog)
+    except BotLoadError:
+        del sys.modules[module_name]
+        raise
     except SyntaxError as e:
         del sys.modules[module_name]
         raise BotLoadError(_one_line(f"syntax error in {str(path)!r}: {_syntax_detail(e)}")) from e

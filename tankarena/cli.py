@@ -42,7 +42,7 @@ def battle(
         help="Fixed starts as Robocode's initialPositions: '(50,50,0),(?,?,90)'.")] = None,
     hide_enemy_names: Annotated[bool, typer.Option(help="Robots see anonymous enemy names.")] = False,
     turn_time_limit: Annotated[float, typer.Option(
-        help="Seconds a bot may think per turn before it skips turns (0: no limit).")] = 0.1,
+        help="Seconds of CPU time a bot may think per turn before it skips turns (0: no limit).")] = 0.1,
     results: Annotated[Path | None, typer.Option(help="Write Robocode's results file here.")] = None,
     as_json: Annotated[bool, typer.Option("--json", help="Print machine-readable results.")] = False,
     record: Annotated[Path | None, typer.Option(help="Record every turn into this file for 'tankarena replay'.",
@@ -84,6 +84,9 @@ def battle(
         typer.echo(json.dumps(outcome.to_dict(), indent=2))
     else:
         typer.echo(outcome.table(), nl=False)
+        skipped = outcome.skipped_turns_line()
+        if skipped is not None:
+            typer.echo(skipped)
 
 
 def _run_with_progress(the_battle, rounds: int):  # noqa: ANN001, ANN202 - arena types imported lazily

@@ -19,9 +19,13 @@ BotResolver = Callable[[str], type[Robot]]
 
 
 class BotCache:
-    """Loads each bot class once per process: a worker plays many matches with the same bots.
+    """Loads the bots of each match: a file or module bot afresh every time, a built-in or learned bot once.
 
-    ``aliases`` maps a spec to where it is loaded from instead (a copy of its file shipped to this machine).
+    A bot's module-level state (a counter, a learned table kept in a global) would otherwise carry over from one
+    match to the next on the same worker, and results would depend on how matches are spread over workers. The
+    built-in samples keep no module state and learned bots (``lut:``, ``nn:``) play greedy from their file, so
+    those are loaded once per process. ``aliases`` maps a spec to where it is loaded from instead (a copy of its
+    file shipped to this machine).
     """
 
     def __init__(self, aliases: dict[str, str] | None = None) -> None:
@@ -29,10 +33,13 @@ class BotCache:
         self._aliases = aliases or {}
 
     def __call__(self, spec: str) -> type[Robot]:
-        if spec not in self._classes:
-            from bots.loader import load_bot_class
+        from bots.loader import load_bot_class, loads_afresh
 
-            self._classes[spec] = load_bot_class(self._aliases.get(spec, spec))
+        source = self._aliases.get(spec, spec)
+        if loads_afresh(source):
+            return load_bot_class(source)
+        if spec not in self._classes:
+            self._classes[spec] = load_bot_class(source)
         return self._classes[spec]
 
 

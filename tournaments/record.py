@@ -14,7 +14,7 @@ MAX_DETAIL_CHARS = 2000
 """A fault's traceback is cut to its end: enough to see the cause, small enough for millions of lines."""
 
 
-TOTALS_COLUMNS = ("total_score", *SCORE_COLUMNS, "firsts", "seconds", "thirds")
+TOTALS_COLUMNS = ("total_score", *SCORE_COLUMNS, "firsts", "seconds", "thirds", "skipped_turns")
 """The summed columns of the engine's per-bot results (``arena.RobotResult``)."""
 
 
@@ -86,7 +86,7 @@ class MatchRecord:
             match=data["match"], bots=tuple(data["bots"]), seed=data["seed"], first_round=data["first_round"],
             rounds=data["rounds"], status=data["status"], error=data["error"], winners=tuple(data["winners"]),
             turns=tuple(data["turns"]), scores=tuple(tuple(s) for s in data["scores"]),
-            totals=tuple(RobotResult(**t) for t in data["totals"]),
+            totals=tuple(RobotResult(**t) for t in data["totals"]),  # records before skipped_turns: 0
             faults=tuple(Fault(**f) for f in data["faults"]), elapsed=data.get("elapsed", 0.0))
 
 

@@ -62,7 +62,10 @@ def report_markdown(summary: Summary, with_heatmap: bool) -> str:
              "| Survival pts | 1sts | Faults | Failed matches |",
              "|---:|---|---:|---:|---:|---:|---|---:|---:|---:|---:|---|---:|"]
     for row in summary.rows:
-        faults = ", ".join(f"{count} {reason}" for reason, count in row.faults.items()) or "-"
+        problems = [f"{count} {reason}" for reason, count in row.faults.items()]
+        if row.skipped_turns:
+            problems.append(f"{row.skipped_turns} skipped turns")
+        faults = ", ".join(problems) or "-"
         lines.append(f"| {row.rank} | {names[row.bot]} | {row.aps:.2f} | {row.win_share:.1f}% | "
                      f"{row.survival:.1f}% | "
                      f"{row.rating:.2f} ({row.rating_mu:.1f} ± {row.rating_sigma:.1f}) | "

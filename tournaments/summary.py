@@ -58,6 +58,8 @@ class BotRow:
     firsts: int
     seconds: int
     thirds: int
+    skipped_turns: int
+    """Turns the bot skipped for thinking longer than the turn time limit (its CPU time), over all its matches."""
     pairings: int
     faults: dict[str, int]
     """Faults of this bot by reason ('exception', 'hang', 'skipped-turns')."""
@@ -227,7 +229,7 @@ def _rows(bots: tuple[str, ...], tallies: list[_BotTally], cells: tuple[PairingC
             win_low=low, win_high=high, score=totals["total_score"], survival_score=totals["survival"],
             **{c: totals[c] for c in SCORE_COLUMNS if c != "survival"},
             firsts=int(totals["firsts"]), seconds=int(totals["seconds"]), thirds=int(totals["thirds"]),
-            pairings=len(mine), faults=dict(sorted(tally.faults.items())),
+            skipped_turns=int(totals["skipped_turns"]), pairings=len(mine), faults=dict(sorted(tally.faults.items())),
             failed_matches=tally.failed_matches))
     unranked.sort(key=lambda row: (row["rounds"] == 0, -row["aps"], -row["rating"], row["bot"]))
     return tuple(BotRow(rank=rank, **row) for rank, row in enumerate(unranked, start=1))

@@ -31,6 +31,8 @@ def ranking_table(summary: Summary) -> Table:
                          no_wrap=header != "Faults")
     for row in summary.rows:
         problems = [f"{count} {reason}" for reason, count in row.faults.items()]
+        if row.skipped_turns:
+            problems.append(f"{row.skipped_turns} skipped turns")
         if row.failed_matches:
             problems.append(f"{row.failed_matches} failed matches")
         table.add_row(str(row.rank), names[row.bot], f"{row.aps:.2f}", f"{row.win_share:.1f}%",

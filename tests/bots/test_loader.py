@@ -235,7 +235,32 @@ def test_reloading_a_file_gives_a_fresh_class(tmp_path: Path) -> None:
 
 def test_package_module_class() -> None:
     cls = load_bot_class("bots.samples.walls:Walls")
-    assert cls is load_bot_class("Walls")
+    assert cls.__name__ == "Walls" and cls.__module__ == "bots.samples.walls"
+    assert load_bot_class("Walls") is load_bot_class("Walls")  # built-in samples keep no module state
+
+
+def test_a_module_spec_is_executed_afresh_each_time(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    """A bot's module-level state starts over with each load (each tournament match loads its bots anew)."""
+    write(tmp_path, "statepkg/__init__.py", "")
+    write(tmp_path, "statepkg/keeper.py", "from bots import Robot\nSEEN = []\n\n\nclass Keeper(Robot):\n"
+                                           "    def run(self):\n        SEEN.append(1)\n")
+    monkeypatch.syspath_prepend(str(tmp_path))
+    first = load_bot_class("statepkg.keeper:Keeper")
+    first.run.__globals__["SEEN"].append("from an earlier match")
+    assert load_bot_class("statepkg.keeper:Keeper").run.__globals__["SEEN"] == []
+
+
+def test_a_module_body_that_never_ends_is_a_load_error(tmp_path: Path) -> None:
+    path = write(tmp_path, "forever.py", "from bots import Robot\n\nwhile True:\n    pass\n")
+    with pytest.raises(BotLoadError, match=r"'.*forever\.py' did not finish loading: its module body used more "
+                                           r"than 0\.2 s of CPU time"):
+        load_bot_class(str(path), time_limit=0.2)
+
+
+def test_a_module_body_that_sleeps_for_ever_is_a_load_error(tmp_path: Path) -> None:
+    path = write(tmp_path, "sleepy.py", "import time\n\ntime.sleep(1000)\n")
+    with pytest.raises(BotLoadError, match="sleepy.py' did not finish loading: .* wall-clock"):
+        load_bot_class(str(path), time_limit=0.1)
 
 
 def test_module_on_sys_path(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:

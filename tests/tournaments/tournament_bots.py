@@ -61,3 +61,35 @@ class Dawdler(Robot):
         time.sleep(0.05)
         while True:
             self.do_nothing()
+
+
+class Napper(Robot):
+    """Sleeps 30 ms of wall time in each of its first 10 turns of a round (almost no CPU), then spins and fires:
+    over a 20 ms turn time limit in wall time, far under it in CPU time."""
+
+    def run(self) -> None:
+        import time
+
+        for _ in range(10):
+            time.sleep(0.03)
+            self.do_nothing()
+        while True:
+            self.turn_gun_right(20)
+            self.fire(1)
+
+
+ROUNDS_SEEN = [0]
+"""Module-level state: rounds this module has played (it starts over only when the module is loaded anew)."""
+
+
+class Counter(Robot):
+    """Plays differently depending on its module-level state: the same results everywhere only if each match
+    loads it afresh."""
+
+    def run(self) -> None:
+        ROUNDS_SEEN[0] += 1
+        angle = 40 * ROUNDS_SEEN[0]
+        while True:
+            self.turn_right(angle)
+            self.ahead(60)
+            self.fire(1 + ROUNDS_SEEN[0] % 3)

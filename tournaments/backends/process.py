@@ -172,7 +172,10 @@ def _death_reason(exitcode: int | None, memory_limit_mb: int | None) -> str:
     if exitcode is not None and exitcode < 0:
         name = signal.Signals(-exitcode).name
         cause = f"killed by {name}"
-        if -exitcode == signal.SIGKILL:
+        if -exitcode == getattr(signal, "SIGVTALRM", None):
+            cause += (" (a bot stuck in C code, where the hang watchdog cannot interrupt it, set off its dead man's "
+                      "switch; only a process sandbox can stop such a bot without losing the match)")
+        elif -exitcode == signal.SIGKILL:
             cause += " (out of memory, or killed from outside)"
     else:
         cause = f"exited with code {exitcode}"
