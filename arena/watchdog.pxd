@@ -7,5 +7,5 @@ cdef class Watchdog:
     cdef public long long _generation
     cdef public bint _running, _poke_installed, _traced
 
-    cpdef double start(self, name=*) except? -1
+    cpdef double start(self, str name=*) except? -1
     cpdef double stop(self) except? -1

@@ -124,10 +124,7 @@ def _load_from_module(module_name: str, class_name: str, spec: str, watchdog: Wa
     if not module_name or not class_name:
         raise BotLoadError(f"bad bot spec {spec!r}: expected package.module:ClassName")
     try:
-        if watchdog is None:
-            module = importlib.import_module(module_name)
-        else:
-            module = _fresh_module(module_name, watchdog)
+        module = importlib.import_module(module_name) if watchdog is None else _fresh_module(module_name, watchdog)
     except SyntaxError as e:
         raise BotLoadError(_one_line(f"syntax error in module {module_name!r}: {_syntax_detail(e)}")) from e
     except BotLoadError:
