@@ -21,6 +21,13 @@ _MAX_TURN_RATE = rules.MAX_TURN_RATE
 _MAX_VELOCITY = rules.MAX_VELOCITY
 
 
+class RobotHung(Exception):  # noqa: N818 - named for what happened, like BotTimeout
+    """Raised by a controller whose robot runs elsewhere (a sandbox) when it stopped it for running too long.
+
+    The battle disables the robot and records a ``hang`` fault with this message.
+    """
+
+
 class RobotKind(enum.Enum):
     """Robocode's robot classes, as far as the rules treat them differently."""
 
@@ -130,6 +137,12 @@ class Controller(Protocol):
 
     A controller that runs code between turns (a bot's greenlet) also has ``close()``, which ends that code at
     once; :meth:`arena.Battle.close` calls it for a battle dropped before its end.
+
+    The engine times every call: the turn time limit (``BattleSettings.turn_time_limit``) counts the CPU time the
+    battle's thread spent in the call, and the hang watchdog (``arena.watchdog``) its CPU time with a wall-clock
+    backstop. A controller that runs its robot elsewhere (a sandbox process) may have an attribute
+    ``turn_cpu_time``: when it is not None after a call, it is the CPU seconds the robot used in that call, and the
+    turn time limit counts it instead of the engine's own measurement.
     """
 
     name: str

@@ -37,6 +37,8 @@ from arena.watchdog import BotTimeout
 
 _NO_PRIORITY = -(2**31)
 _MAX_EVENT_AGE = rules.MAX_EVENT_AGE
+_TRACEBACK_FRAMES = 30
+"""Innermost frames kept of a failing bot's traceback (a runaway recursion has thousands)."""
 _getcurrent = greenlet.getcurrent
 
 
@@ -992,7 +994,7 @@ def _run_bot(link: weakref.ref[BotController], robot: Robot, status: RobotStatus
             raise
         controller = link()
         if controller is not None:
-            controller.failure = traceback.format_exc()
+            controller.failure = traceback.format_exc(limit=-_TRACEBACK_FRAMES)
     finally:
         controller = link()
         if controller is not None and robot.out.lines:

@@ -20,11 +20,14 @@ BotResolver = Callable[[str], "type[Robot] | SandboxedBot"]
 
 
 class BotCache:
-    """Loads each bot class once per process: a worker plays many matches with the same bots.
+    """Loads the bots of each match: a file or module bot afresh every time, a built-in or learned bot once.
 
-    ``aliases`` maps a spec to where it is loaded from instead (a copy of its file shipped to this machine).
-    With ``sandbox``, a file or module bot is not loaded here at all: it becomes a ``SandboxedBot``, which each
-    match plays in a fresh confined process.
+    A bot's module-level state (a counter, a learned table kept in a global) would otherwise carry over from one
+    match to the next on the same worker, and results would depend on how matches are spread over workers. The
+    built-in samples keep no module state and learned bots (``lut:``, ``nn:``) play greedy from their file, so
+    those are loaded once per process. ``aliases`` maps a spec to where it is loaded from instead (a copy of its
+    file shipped to this machine). With ``sandbox``, a file or module bot is not loaded here at all: it becomes a
+    ``SandboxedBot``, which each match plays in a fresh confined process.
     """
 
     def __init__(self, aliases: dict[str, str] | None = None, sandbox: bool = False) -> None:
@@ -33,14 +36,13 @@ class BotCache:
         self.sandbox = sandbox
 
     def __call__(self, spec: str) -> type[Robot] | SandboxedBot:
-        if spec not in self._classes:
-            from bots.loader import is_code_spec, load_bot_class
+        from bots.loader import is_code_spec, load_bot_class
 
-            source = self._aliases.get(spec, spec)
-            if self.sandbox and is_code_spec(source):
-                self._classes[spec] = SandboxedBot(source)
-            else:
-                self._classes[spec] = load_bot_class(source)
+        source = self._aliases.get(spec, spec)
+        if is_code_spec(source):  # loaded afresh for every match, in a sandbox or here
+            return SandboxedBot(source) if self.sandbox else load_bot_class(source)
+        if spec not in self._classes:
+            self._classes[spec] = load_bot_class(source)
         return self._classes[spec]
 
 

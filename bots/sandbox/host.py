@@ -19,9 +19,8 @@ from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from arena.controller import Commands, RobotKind, RobotStatics
+from arena.controller import Commands, RobotHung, RobotKind, RobotStatics
 from arena.events import Bullet, Event, RobotStatus
-from arena.watchdog import BotTimeout
 from bots.loader import BotLoadError, split_code_spec
 from bots.sandbox import protocol
 from bots.sandbox.confine import LINUX, Limits
@@ -105,7 +104,7 @@ class SandboxController:
         self._gone: str | None = None
         self._pending = False
         self._started = 0.0
-        self._timeout: BotTimeout | None = None
+        self._timeout: RobotHung | None = None
         self._private = Path(tempfile.mkdtemp(prefix="tankarena-sandbox-"))
         self._log = tempfile.TemporaryFile()  # noqa: SIM115 - lives as long as the process; closed in close()
         to_child_r, self._to_child = os.pipe()
@@ -133,7 +132,7 @@ class SandboxController:
         try:
             self._send(pickle.dumps(hello), settings.load_seconds)
             answer = self._receive(settings.load_seconds, "loading")
-        except BotTimeout as exc:
+        except RobotHung as exc:
             self.close()
             raise BotLoadError(f"cannot load bot {spec!r}: {exc}") from None
         except (EOFError, protocol.ProtocolError) as exc:
@@ -176,7 +175,7 @@ class SandboxController:
         self._begin(protocol.pack_turn(status, commands, list(events), self._bullet_updates()))
 
     def end_think(self) -> None:
-        """Wait for the bot's commands; raises BotTimeout if its turn runs too long."""
+        """Wait for the bot's commands; raises RobotHung if its turn runs too long."""
         self._end()
 
     def round_over(self, events: Sequence[Event]) -> None:
@@ -207,7 +206,7 @@ class SandboxController:
             return
         try:
             self._send(message, self.hang_timeout)
-        except BotTimeout as exc:
+        except RobotHung as exc:
             self._gone = f"the bot's process was stopped: it {exc}"
             self._pending = False
             self._timeout = exc
@@ -226,7 +225,7 @@ class SandboxController:
         started = self._started
         try:
             answer = self._receive(self.hang_timeout, "its turn", started)
-        except BotTimeout as exc:
+        except RobotHung as exc:
             self._gone = f"the bot's process was stopped: it {exc}"
             raise
         except (EOFError, OSError) as exc:
@@ -324,10 +323,10 @@ class SandboxController:
     def _check_time(self, started: float, cpu_limit: float, wall_deadline: float, what: str) -> None:
         if self._cpu() - started > cpu_limit:
             _kill(self._process)
-            raise BotTimeout(f"used more than {cpu_limit:g} s of CPU in {what}")
+            raise RobotHung(f"used more than {cpu_limit:g} s of CPU in {what}")
         if time.monotonic() > wall_deadline:
             _kill(self._process)
-            raise BotTimeout(f"took more than {cpu_limit * self.settings.wall_factor:g} s in {what} "
+            raise RobotHung(f"took more than {cpu_limit * self.settings.wall_factor:g} s in {what} "
                              f"(it was waiting, not computing)")
         if self._process.poll() is not None:
             raise EOFError("the process ended")
