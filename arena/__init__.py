@@ -11,7 +11,7 @@ from arena import _compiled
 
 _compiled.use_fresh_sources(__name__, __path__[0])
 
-from arena.battle import Battle, BattleResults, BattleSettings, BotFault, InitialPosition, RoundResult
+from arena.battle import Battle, BattleResults, BattleSettings, BotFault, HandlerError, InitialPosition, RoundResult
 from arena.controller import Colors, Commands, Controller, RobotKind, RobotStatics
 from arena.scoring import RobotResult
 from arena.snapshot import BulletSnapshot, RobotSnapshot, TurnSnapshot
@@ -20,6 +20,7 @@ compiled_modules = _compiled.compiled_modules
 
 __all__ = [
     "Battle", "BattleResults", "BattleSettings", "BotFault", "BulletSnapshot", "Colors", "Commands", "Controller",
+    "HandlerError",
     "InitialPosition", "RobotKind", "RobotResult", "RobotSnapshot", "RobotStatics", "RoundResult", "TurnSnapshot",
     "compiled_modules",
 ]

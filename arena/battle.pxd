@@ -34,7 +34,7 @@ cdef class _BulletPeer:
 
 cdef class Battle:
     cdef public object settings, seed, rng, positions, data_dir, robots, obstacles, bullets
-    cdef public object results, round_results, faults
+    cdef public object results, round_results, faults, errors, handler_exceptions
     cdef public int round_num, time, end_timer, inactive_turn_count
     cdef public long long total_turns  # a training run can pass 2**31 turns
     cdef public double inactivity_energy
@@ -77,6 +77,7 @@ cdef class Battle:
     cdef _disable(self, _RobotPeer robot, str detail)
     cdef _punish(self, _RobotPeer robot, str reason, str detail)
     cdef _stop_robot(self, _RobotPeer robot)
+    cdef _take_handler_errors(self, _RobotPeer robot)
     cdef _finish_round(self)
     cdef _update_energy(self, _RobotPeer robot, double delta)
     cdef _set_energy(self, _RobotPeer robot, double energy, bint reset_inactivity)

@@ -126,6 +126,23 @@ class BotFault:
 
 
 @dataclass(frozen=True, slots=True)
+class HandlerError:
+    """An exception a bot's event handler raised: Robocode logs it to the bot's console and the bot goes on."""
+
+    round: int
+    time: int
+    name: str
+    event: str
+    """The event class whose handler raised (e.g. 'ScannedRobotEvent')."""
+    exception: str
+    """The exception's one-line text ('ValueError: ...')."""
+
+
+MAX_KEPT_HANDLER_ERRORS = 100
+"""Handler exceptions a battle keeps in full per bot; ``handler_exceptions`` counts all of them."""
+
+
+@dataclass(frozen=True, slots=True)
 class RoundResult:
     """How one round ended."""
 
@@ -146,6 +163,10 @@ class BattleResults:
     robots: list[RobotResult]
     rounds: list[RoundResult] = field(default_factory=list)
     faults: list[BotFault] = field(default_factory=list)
+    errors: list[HandlerError] = field(default_factory=list)
+    """The first ``MAX_KEPT_HANDLER_ERRORS`` handler exceptions of each bot."""
+    handler_exceptions: dict[str, int] = field(default_factory=dict)
+    """Each bot's count of handler exceptions (bots that raised none are left out)."""
 
     @property
     def total_turns(self) -> int:
@@ -162,11 +183,14 @@ class BattleResults:
             "num_rounds": self.settings.num_rounds,
             "seed": self.seed,
             "total_turns": self.total_turns,
-            "robots": [r.to_dict() for r in self.robots],
+            "robots": [r.to_dict() | {"handler_exceptions": self.handler_exceptions.get(r.name, 0)}
+                       for r in self.robots],
             "rounds": [{"round": r.round, "winner": r.winner, "turns": r.turns, "scores": r.scores}
                        for r in self.rounds],
             "faults": [{"round": f.round, "time": f.time, "name": f.name, "reason": f.reason,
                         "detail": f.detail} for f in self.faults],
+            "errors": [{"round": e.round, "time": e.time, "name": e.name, "event": e.event,
+                        "exception": e.exception} for e in self.errors],
         }
 
 
@@ -294,6 +318,8 @@ class Battle:
         self.results: BattleResults | None = None
         self.round_results: list[RoundResult] = []
         self.faults: list[BotFault] = []
+        self.errors: list[HandlerError] = []
+        self.handler_exceptions: dict[str, int] = {}
         self._dead_this_turn: list[_RobotPeer] = []
         self._halting = False
         self._uniforms: list[float] = []
@@ -396,7 +422,8 @@ class Battle:
     def finish(self) -> BattleResults:
         """The battle's results (after the last round)."""
         self.results = BattleResults(self.settings, self.seed, rank_results([r.stats for r in self.robots]),
-                                     list(self.round_results), list(self.faults))
+                                     list(self.round_results), list(self.faults), list(self.errors),
+                                     dict(self.handler_exceptions))
         for robot in self.robots:
             close = getattr(robot.controller, "close", None)
             if close is not None:
@@ -993,6 +1020,20 @@ class Battle:
             self.faults.append(BotFault(self.round_num, self.time, robot.name, "exception",
                                         robot.controller.failure))
             robot.controller.failure = None
+        self._take_handler_errors(robot)
+
+    def _take_handler_errors(self, robot: _RobotPeer) -> None:
+        """Count the exceptions the robot's handlers raised this round, keeping the first few in full."""
+        take = getattr(robot.controller, "take_handler_errors", None)
+        if take is None:
+            return
+        count, errors = take()
+        if not count:
+            return
+        before = self.handler_exceptions.get(robot.name, 0)
+        self.handler_exceptions[robot.name] = before + count
+        for turn, event, exception in errors[:max(0, MAX_KEPT_HANDLER_ERRORS - before)]:
+            self.errors.append(HandlerError(self.round_num, turn, robot.name, event, exception))
 
     def _finish_round(self) -> None:
         robot: _RobotPeer

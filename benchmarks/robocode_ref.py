@@ -36,7 +36,7 @@ RESULT_COLUMNS = (
     "thirds",
 )
 _RANK_RE = re.compile(r"^(\d+)(?:st|nd|rd|th):\s*(.*)$")
-_SCORE_RE = re.compile(r"^\s*(-?[\d.]+)\s*\((-?[\d.]+)%\)\s*$")
+_SCORE_RE = re.compile(r"^\s*(-?[\d.]+)\s*(?:\((-?[\d.]+)%\))?\s*$")  # no percent when every score is 0
 _TURNS_RE = re.compile(rb'<turns\s+value="(\d+)"')
 
 
@@ -132,7 +132,7 @@ def parse_results(text: str) -> list[dict[str, Any]]:
             "rank": int(m.group(1)),
             "name": m.group(2),
             "total_score": float(score.group(1)),
-            "total_score_percent": float(score.group(2)),
+            "total_score_percent": float(score.group(2) or 0.0),
         }
         for key, cell in zip(RESULT_COLUMNS, cells[2:], strict=False):
             row[key] = int(cell) if key in ("firsts", "seconds", "thirds") else float(cell)

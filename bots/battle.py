@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from collections.abc import Sequence
+from functools import partial
 from pathlib import Path
 
 import numpy as np
@@ -38,10 +39,12 @@ def make_controllers(bots: Sequence[BotSpec], seed: int | None = None, sandbox: 
                 _close(controllers)
                 raise
         elif isinstance(spec, str):
-            from bots.loader import load_bot_class
+            from bots.loader import is_code_spec, load_bot_class
 
+            # a file or module is executed afresh for each battle (its statics per battle); built-ins are ours
+            reload = partial(load_bot_class, spec) if is_code_spec(spec) else None
             try:
-                controllers.append(BotController(load_bot_class(spec), entropy=entropy))
+                controllers.append(BotController(load_bot_class(spec), entropy=entropy, reload=reload))
             except BaseException:
                 _close(controllers)
                 raise

@@ -33,7 +33,11 @@ The loader looks the function up by name only when such a spec is given, so ``bo
 
 
 def load_bot_class(spec: str) -> type:
-    """Load the bot class named by `spec`: a built-in name, `file.py[:Class]` or `package.module:Class`."""
+    """Load the bot class named by `spec`: a built-in name, `file.py[:Class]` or `package.module:Class`.
+
+    A file or module is executed afresh at every call, so each battle has the bot's statics (class attributes,
+    module globals) of its own, as a fresh Robocode JVM gives each battle.
+    """
     text = spec.strip()
     if not text:
         raise BotLoadError(f"empty bot spec; built-in bots: {_builtin_list()}")
@@ -46,7 +50,7 @@ def load_bot_class(spec: str) -> type:
     if text.endswith(".py"):
         return _load_from_file(Path(text), None, spec)
     if colon:
-        return _load_from_module(file_part.strip(), class_name.strip(), spec)
+        return _load_from_module(file_part.strip(), class_name.strip(), spec, fresh=True)
     return _load_builtin(text)
 
 
@@ -117,12 +121,12 @@ def _load_builtin(name: str) -> type:
     return _load_from_module(module_name, class_name, name)
 
 
-def _load_from_module(module_name: str, class_name: str, spec: str) -> type:
-    """Import `module_name` and return its bot class `class_name`."""
+def _load_from_module(module_name: str, class_name: str, spec: str, fresh: bool = False) -> type:
+    """Import `module_name` (executed afresh if `fresh`) and return its bot class `class_name`."""
     if not module_name or not class_name:
         raise BotLoadError(f"bad bot spec {spec!r}: expected package.module:ClassName")
     try:
-        module = importlib.import_module(module_name)
+        module = _fresh_module(module_name) if fresh else importlib.import_module(module_name)
     except SyntaxError as e:
         raise BotLoadError(_one_line(f"syntax error in module {module_name!r}: {_syntax_detail(e)}")) from e
     except (Exception, SystemExit) as e:  # a bot's sys.exit() at import is a broken bot, not an exit
@@ -130,6 +134,25 @@ def _load_from_module(module_name: str, class_name: str, spec: str) -> type:
             _one_line(f"cannot import module {module_name!r} for bot {spec!r}: {type(e).__name__}: {e}")
         ) from e
     return _pick_class(module, class_name, f"module {module_name!r}")
+
+
+def _fresh_module(module_name: str) -> ModuleType:
+    """A new execution of an importable module; ``sys.modules`` keeps (or lacks) its usual entry afterwards."""
+    importlib.import_module(module_name)  # its packages imported, and errors reported, as for any import
+    module_spec = importlib.util.find_spec(module_name)
+    if module_spec is None or module_spec.loader is None or not hasattr(module_spec.loader, "exec_module"):
+        return importlib.import_module(module_name)
+    module = importlib.util.module_from_spec(module_spec)
+    previous = sys.modules.get(module_name)
+    sys.modules[module_name] = module  # while it runs, as for an import (dataclasses look themselves up there)
+    try:
+        module_spec.loader.exec_module(module)
+    finally:
+        if previous is None:
+            del sys.modules[module_name]
+        else:
+            sys.modules[module_name] = previous
+    return module
 
 
 def _load_from_file(path: Path, class_name: str | None, spec: str) -> type:

@@ -32,8 +32,9 @@ cdef class RateControlRobot(AdvancedRobot):
     cdef public double _gun_rotation_rate, _radar_rotation_rate, _turn_rate, _velocity_rate
 
 cdef class BotController:
-    cdef public object bot_class, name, kind, failure, entropy, engine, robot, _greenlet, _round_class
-    cdef public object _last_events, output
+    cdef public object bot_class, reload, name, kind, failure, entropy, engine, robot, _greenlet, _round_class
+    cdef public object _last_events, output, handler_errors
     cdef public bint stopping
     cdef public int bullet_count, _round_num
+    cdef public long long handler_exceptions
     cdef object __weakref__  # its robot and greenlet refer to it weakly

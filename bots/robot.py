@@ -10,6 +10,7 @@ nests inside a running handler; an equal-priority event waits unless the running
 
 from __future__ import annotations
 
+import copy
 import math
 import tempfile
 import traceback
@@ -22,6 +23,7 @@ import greenlet
 import numpy as np
 
 from arena import rules
+from arena.battle import MAX_KEPT_HANDLER_ERRORS
 from arena.controller import Color, Commands, RobotKind, RobotStatics
 from arena.events import (
     EVENT_CLASSES,
@@ -36,6 +38,10 @@ from arena.interrupts import user_interrupted
 from arena.watchdog import BotTimeout
 
 _NO_PRIORITY = -(2**31)
+JAVA_ERRORS = (RecursionError, MemoryError)
+"""Exceptions that stand for Java's ``Error``s (StackOverflowError, OutOfMemoryError): like any exception that is
+not an ``Exception`` (``SystemExit``, ``KeyboardInterrupt``), they are not caught in a handler and disable the bot."""
+
 _MAX_EVENT_AGE = rules.MAX_EVENT_AGE
 _getcurrent = greenlet.getcurrent
 
@@ -194,7 +200,12 @@ class _EventManager:
             try:
                 handler = self.handlers.get(event.HANDLER)
                 if handler is not None:
-                    handler(event)
+                    try:
+                        handler(event)
+                    except Exception as exc:  # noqa: BLE001 - Robocode's dispatch logs a handler's exception
+                        if isinstance(exc, JAVA_ERRORS):
+                            raise
+                        self.robot._handler_failed(event, exc)
                 self.interruptible[priority] = False
             except _EventInterrupted:
                 self.top_event = None
@@ -568,6 +579,22 @@ class Robot:
             (c.distance_remaining, c.body_turn_remaining, c.gun_turn_remaining,
              c.radar_turn_remaining) = self._saved
 
+    def _handler_failed(self, event: Event, exc: Exception) -> None:
+        """A handler raised: logged to the bot's console and counted, as Robocode's ``EventManager.dispatch``."""
+        event_name = type(event).__name__
+        text = traceback.format_exception_only(exc)[-1].strip()
+        self.out.print(f"SYSTEM: {type(exc).__name__} occurred on {event_name}")
+        self.out.print(text)
+        frames = traceback.extract_tb(exc.__traceback__)
+        if frames:
+            frame = frames[-1]
+            self.out.print(f"\tat {frame.name} ({Path(frame.filename).name}:{frame.lineno})")
+        controller = self._controller()
+        if controller is not None:
+            controller.handler_exceptions += 1
+            if len(controller.handler_errors) < MAX_KEPT_HANDLER_ERRORS:
+                controller.handler_errors.append((self._status.time, event_name, text))
+
     def _test_condition(self, condition: Condition) -> bool:
         self._testing_condition = True
         try:
@@ -884,8 +911,11 @@ class BotController:
     ``GreenletExit`` in the bot's code. :meth:`close` ends it at once.
     """
 
-    def __init__(self, bot_class: type[Robot], name: str | None = None, entropy: int | None = None) -> None:
+    def __init__(self, bot_class: type[Robot], name: str | None = None, entropy: int | None = None,
+                 reload: Callable[[], type[Robot]] | None = None) -> None:
         self.bot_class = bot_class
+        self.reload = reload
+        """Loads the bot's module afresh (its file or module executed again) for each battle after the first."""
         self.name = name or bot_class.__name__
         self.kind = bot_class.KIND
         self.failure: str | None = None
@@ -899,12 +929,29 @@ class BotController:
         self._round_num = -1
         self._last_events: list[Event] = []
         self.output: list[str] = []
+        self.handler_exceptions = 0
+        """Exceptions this bot's handlers raised since the engine last took them (Robocode logs them, goes on)."""
+        self.handler_errors: list[tuple[int, str, str]] = []
+        """The first of them, as (turn, event class, exception text)."""
+
+    def take_handler_errors(self) -> tuple[int, list[tuple[int, str, str]]]:
+        """The handler exceptions since the last call: their count and the first few of them."""
+        taken = self.handler_exceptions, self.handler_errors
+        self.handler_exceptions = 0
+        self.handler_errors = []
+        return taken
 
     def start_round(self, statics: RobotStatics, commands: Commands, status: RobotStatus) -> None:
         """Make this round's bot instance and run its code up to its first turn."""
         if status.round_num == 0 or self._round_num < 0:
-            # a fresh class per battle: class attributes (Java statics) last one battle, not the whole process
-            self._round_class = type(self.bot_class.__name__, (self.bot_class,), {})
+            # fresh statics per battle, as a fresh JVM per battle in Robocode
+            if self.reload is not None and self._round_num >= 0:
+                self.bot_class = self.reload()
+                self._round_class = self.bot_class
+            elif self.reload is not None:
+                self._round_class = self.bot_class  # loaded for this battle
+            else:
+                self._round_class = battle_class(self.bot_class)
         self._round_num = status.round_num
         if self._greenlet is not None:  # a round left running (its battle was dropped): end it first
             self.close()
@@ -964,6 +1011,35 @@ class BotController:
             g.throw(_RobotStopped)
         else:
             g.kill()  # never started: nothing to deliver
+
+
+_IMMUTABLE = (int, float, complex, str, bytes, bool, type(None), frozenset, range)
+
+
+def battle_class(bot_class: type[Robot]) -> type[Robot]:
+    """A class of ``bot_class``'s own for one battle: a subclass holding deep copies of its mutable class attributes.
+
+    Those of its own base classes too, not those of ``Robot`` and the API's classes. ``self.hits[0] += 1`` and
+    ``type(self).count += 1`` then last one battle; a write by the class's name reaches the class itself, which
+    only a module loaded afresh per battle (a bot given by spec) makes per battle.
+    """
+    namespace: dict[str, object] = {"__module__": bot_class.__module__, "__qualname__": bot_class.__qualname__,
+                                    "__doc__": bot_class.__doc__}
+    seen: set[str] = set()
+    for cls in bot_class.__mro__:
+        if cls is object or cls.__module__ == __name__:
+            continue
+        for name, value in vars(cls).items():
+            if name in seen or name.startswith("__"):
+                continue
+            seen.add(name)
+            if isinstance(value, _IMMUTABLE) or hasattr(value, "__get__") or isinstance(value, type):
+                continue  # immutable, or a method, property or nested class
+            try:
+                namespace[name] = copy.deepcopy(value)
+            except Exception:  # noqa: BLE001 - what cannot be copied (a lock, a module) stays shared
+                continue
+    return type(bot_class.__name__, (bot_class,), namespace)
 
 
 def _run_bot(link: weakref.ref[BotController], robot: Robot, status: RobotStatus) -> None:

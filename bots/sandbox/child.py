@@ -178,7 +178,9 @@ class _Player:
                 colors = None
             else:
                 self.colors = colors
-            os.write(self.write_fd, protocol.frame(protocol.pack_commands(self.commands, failure, lines, colors)))
+            errors = self.controller.take_handler_errors()
+            os.write(self.write_fd, protocol.frame(protocol.pack_commands(self.commands, failure, lines, colors,
+                                                                          errors)))
 
     def _apply(self, state: tuple) -> None:
         """The engine's copy of the command set, as it left it after the turn (remaining amounts counted down)."""

@@ -21,6 +21,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import bots
+from arena.battle import MAX_KEPT_HANDLER_ERRORS
 from arena.controller import Commands, RobotKind, RobotStatics
 from arena.events import Bullet, Event, RobotStatus
 from arena.watchdog import BotTimeout
@@ -92,6 +93,8 @@ class SandboxController:
         self.turn_cpu_time: float | None = None
         """CPU seconds the bot's process used in the last call (the skipped-turn rule counts these)."""
         self.output: list[str] = []
+        self._handler_exceptions = 0
+        self._handler_errors: list[tuple[int, str, str]] = []
         self.layers: list[str] = []
         """The confinement layers in force in the bot's process."""
         self.entropy = entropy
@@ -245,7 +248,7 @@ class SandboxController:
         commands = self._commands
         assert commands is not None
         try:
-            fired, failure, lines = protocol.unpack_commands(answer, commands)
+            fired, failure, lines, (count, errors) = protocol.unpack_commands(answer, commands)
         except protocol.ProtocolError as exc:
             _kill(self._process)
             self._gone = f"the bot's process broke the sandbox protocol ({exc}) and was stopped"
@@ -263,6 +266,16 @@ class SandboxController:
             self.output.extend(f"[{self.name}] {line}" for line in lines[:room])
         if failure is not None:
             self.failure = failure
+        if count:
+            self._handler_exceptions += count
+            self._handler_errors += errors[:max(0, MAX_KEPT_HANDLER_ERRORS - len(self._handler_errors))]
+
+    def take_handler_errors(self) -> tuple[int, list[tuple[int, str, str]]]:
+        """The handler exceptions the bot's process reported since the last call (see ``BotController``)."""
+        taken = self._handler_exceptions, self._handler_errors
+        self._handler_exceptions = 0
+        self._handler_errors = []
+        return taken
 
     def _bullet_updates(self) -> list[tuple]:
         updates = []

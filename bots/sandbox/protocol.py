@@ -29,7 +29,7 @@ _HEADER = struct.Struct("<I")
 _LOADED = struct.Struct("<B")
 # remaining move and turns, max velocity, max turn rate; four adjust flags and scan; which extras follow
 _COMMANDS = struct.Struct("<6d5BB")
-_HAS_FIRE, _HAS_COLORS, _HAS_FAILURE, _HAS_LINES = 1, 2, 4, 8
+_HAS_FIRE, _HAS_COLORS, _HAS_FAILURE, _HAS_LINES, _HAS_ERRORS = 1, 2, 4, 8, 16
 # the bullet fired: power, assist flag and angle, the bullet's heading, x, y and id
 _FIRE = struct.Struct("<dBd3dq")
 # five colours (body, gun, radar, bullet, scan): flag, r, g, b
@@ -37,6 +37,13 @@ _COLORS = struct.Struct("<" + "4B" * 5)
 _COLOR_PARTS = ("body", "gun", "radar", "bullet", "scan")
 _COUNT = struct.Struct("<H")
 _LENGTH = struct.Struct("<I")
+_ERRORS = struct.Struct("<IH")  # handler exceptions since the last answer, how many of them follow in full
+_ERROR_TIME = struct.Struct("<i")
+MAX_ERRORS = 100
+"""Handler exceptions a child may send in full with one answer."""
+
+
+_NO_ERRORS: tuple[int, list] = (0, [])
 
 
 class ProtocolError(Exception):
@@ -79,14 +86,17 @@ def pack_load_failed(message: str) -> bytes:
     return LOAD_FAILED + _text(message, MAX_TEXT)
 
 
-def pack_commands(commands: Commands, failure: str | None, lines: list[str], colors: tuple | None) -> bytes:
-    """The answer to a turn: the command set, then what is new, if anything: colours, failure text, console lines.
+def pack_commands(commands: Commands, failure: str | None, lines: list[str], colors: tuple | None,
+                  errors: tuple[int, list[tuple[int, str, str]]] = (0, [])) -> bytes:
+    """The answer to a turn: the command set, then what is new, if anything: colours, failure text, console lines,
+    handler exceptions.
 
-    ``colors`` is the robot's (body, gun, radar, bullet, scan) when they changed since the last answer.
+    ``colors`` is the robot's (body, gun, radar, bullet, scan) when they changed since the last answer; ``errors``
+    the count of handler exceptions since then and the first of them as (turn, event class, exception text).
     """
     power = commands.fire_power
     extras = (_HAS_COLORS if colors is not None else 0) | (_HAS_FAILURE if failure else 0) | (
-        _HAS_LINES if lines else 0)
+        _HAS_LINES if lines else 0) | (_HAS_ERRORS if errors[0] else 0)
     if power is None:
         body = _COMMANDS.pack(
             commands.distance_remaining, commands.body_turn_remaining, commands.gun_turn_remaining,
@@ -116,6 +126,11 @@ def pack_commands(commands: Commands, failure: str | None, lines: list[str], col
         lines = lines[:MAX_LINES]
         parts.append(_COUNT.pack(len(lines)))
         parts.extend(_text(line, MAX_LINE) for line in lines)
+    if errors[0]:
+        count, kept = errors[0], errors[1][:MAX_ERRORS]
+        parts.append(_ERRORS.pack(min(count, 2**32 - 1), len(kept)))
+        for turn, event, exception in kept:
+            parts += [_ERROR_TIME.pack(turn), _text(event, 100), _text(exception, MAX_LINE)]
     return b"".join(parts)
 
 
@@ -169,8 +184,11 @@ class FiredBullet:
         self.heading, self.x, self.y, self.bullet_id = heading, x, y, bullet_id
 
 
-def unpack_commands(data: bytes, commands: Commands) -> tuple[FiredBullet | None, str | None, list[str]]:
-    """Copy a COMMANDS answer into ``commands``; returns (bullet fired, failure, console lines)."""
+def unpack_commands(data: bytes, commands: Commands) -> tuple[FiredBullet | None, str | None, list[str], tuple]:
+    """Copy a COMMANDS answer into ``commands``; returns (bullet fired, failure, console lines, handler errors).
+
+    The handler errors are (count, [(turn, event class, exception text), ...]), as ``pack_commands`` takes them.
+    """
     if len(data) < 1 + _COMMANDS.size:
         raise ProtocolError("a truncated answer")
     (commands.distance_remaining, commands.body_turn_remaining, commands.gun_turn_remaining,
@@ -184,7 +202,7 @@ def unpack_commands(data: bytes, commands: Commands) -> tuple[FiredBullet | None
     if extras == 0 and len(data) == 1 + _COMMANDS.size:  # the usual turn: nothing fired, nothing new
         commands.fire_power = None
         commands.fire_assist_angle = None
-        return None, None, []
+        return None, None, [], _NO_ERRORS
     reader = Reader(data)
     reader.pos = 1 + _COMMANDS.size
     fired = None
@@ -209,5 +227,12 @@ def unpack_commands(data: bytes, commands: Commands) -> tuple[FiredBullet | None
         if count > MAX_LINES:
             raise ProtocolError(f"{count} console lines in one answer, over the limit of {MAX_LINES}")
         lines = [reader.text(MAX_LINE) for _ in range(count)]
+    errors = _NO_ERRORS
+    if extras & _HAS_ERRORS:
+        total, kept = _ERRORS.unpack(reader.take(_ERRORS.size))
+        if kept > MAX_ERRORS or kept > total:
+            raise ProtocolError(f"{kept} handler exceptions in one answer, over the limit of {MAX_ERRORS}")
+        errors = (total, [(_ERROR_TIME.unpack(reader.take(_ERROR_TIME.size))[0], reader.text(100),
+                           reader.text(MAX_LINE)) for _ in range(kept)])
     reader.done()
-    return fired, failure or None, lines
+    return fired, failure or None, lines, errors

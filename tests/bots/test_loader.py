@@ -235,7 +235,8 @@ def test_reloading_a_file_gives_a_fresh_class(tmp_path: Path) -> None:
 
 def test_package_module_class() -> None:
     cls = load_bot_class("bots.samples.walls:Walls")
-    assert cls is load_bot_class("Walls")
+    assert (cls.__module__, cls.__qualname__) == ("bots.samples.walls", "Walls")
+    assert cls is not load_bot_class("bots.samples.walls:Walls")  # executed afresh: statics per battle
 
 
 def test_module_on_sys_path(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:

@@ -251,3 +251,12 @@ class Importer(AdvancedRobot):
     results, controllers = play([spec, "SittingDuck"])
     assert "step 42" in output_of(controllers[0])
     assert not results.faults
+
+
+def test_a_sandboxed_bot_whose_handlers_raise_goes_on_and_its_exceptions_are_counted() -> None:
+    spec = str(Path(__file__).with_name("probe_bots.py")) + ":ThrowInScan"
+    settings = BattleSettings(num_rounds=2, turn_time_limit=None)
+    inside = create_battle([spec, "SittingDuck"], settings, seed=3).run().to_dict()
+    sandboxed = create_battle([spec, "SittingDuck"], settings, seed=3, sandbox=True).run().to_dict()
+    assert sandboxed == inside
+    assert sandboxed["robots"][0]["handler_exceptions"] > 100 and sandboxed["faults"] == []

@@ -1,0 +1,134 @@
+"""Python twins of the Java probe robots in tests/fixtures/robocode/probes/probe/, line for line.
+
+Each raises where its Java original throws (``RuntimeError`` for Java's ``IllegalStateException``, unbounded
+recursion for the ``StackOverflowError``), so tankarena's outcomes can be compared with the recorded Robocode ones.
+"""
+
+from __future__ import annotations
+
+from bots import AdvancedRobot, Condition, Robot
+from bots.utils import normal_relative_angle_degrees
+
+
+class ThrowInScan(AdvancedRobot):
+    """Fires at what it scans, then throws."""
+
+    def run(self):
+        while True:
+            self.turn_radar_right(360)
+
+    def on_scanned_robot(self, event):
+        self.set_turn_gun_right(normal_relative_angle_degrees(self.get_heading() + event.bearing
+                                                              - self.get_gun_heading()))
+        self.set_fire(1)
+        raise RuntimeError("probe: onScannedRobot")
+
+
+class ThrowInRun(AdvancedRobot):
+    """run() throws after 20 turns; its handlers print."""
+
+    def run(self):
+        for _ in range(20):
+            self.turn_radar_right(10)
+        raise RuntimeError("probe: run")
+
+    def on_scanned_robot(self, event):
+        self.out.print(f"scanned at {self.get_time()}")
+
+    def on_death(self, event):
+        self.out.print(f"onDeath at {self.get_time()}")
+
+    def on_round_ended(self, event):
+        self.out.print(f"onRoundEnded at {self.get_time()}")
+
+
+class ThrowWhileBlocked(Robot):
+    """Handlers throw while run() waits in ahead()/back(), and after a blocking call inside a handler."""
+
+    def run(self):
+        self.set_adjust_radar_for_robot_turn(True)
+        while True:
+            self.ahead(150)
+            self.out.print(f"ahead returned at {self.get_time()}")
+            self.back(150)
+            self.out.print(f"back returned at {self.get_time()}")
+
+    def on_status(self, event):
+        if event.time % 10 == 5:
+            raise RuntimeError("probe: onStatus while blocked")
+
+    def on_scanned_robot(self, event):
+        self.turn_gun_right(5)
+        raise RuntimeError("probe: onScannedRobot after a blocking call")
+
+
+class ThrowInDeathWin(AdvancedRobot):
+    """on_death, on_win, on_round_ended and on_battle_ended throw."""
+
+    def run(self):
+        self.out.print(f"run starts round {self.get_round_num()}")
+        while True:
+            self.set_turn_radar_right(45)
+            self.execute()
+
+    def on_scanned_robot(self, event):
+        self.set_turn_gun_right(normal_relative_angle_degrees(self.get_heading() + event.bearing
+                                                              - self.get_gun_heading()))
+        if self.get_round_num() % 2 == 0:
+            self.set_fire(3)
+
+    def on_death(self, event):
+        self.out.print(f"onDeath round {self.get_round_num()}")
+        raise RuntimeError("probe: onDeath")
+
+    def on_win(self, event):
+        self.out.print(f"onWin round {self.get_round_num()}")
+        raise RuntimeError("probe: onWin")
+
+    def on_round_ended(self, event):
+        self.out.print(f"onRoundEnded round {self.get_round_num()}")
+        raise RuntimeError("probe: onRoundEnded")
+
+    def on_battle_ended(self, event):
+        self.out.print("onBattleEnded")
+        raise RuntimeError("probe: onBattleEnded")
+
+
+class ErrorInScan(AdvancedRobot):
+    """Unbounded recursion in a handler: Python's RecursionError stands for Java's StackOverflowError."""
+
+    def run(self):
+        while True:
+            self.turn_radar_right(360)
+
+    def on_scanned_robot(self, event):
+        self.set_fire(1)
+        self.recurse(0)
+
+    def recurse(self, depth):
+        return self.recurse(depth + 1) + 1
+
+    def on_death(self, event):
+        self.out.print(f"onDeath at {self.get_time()}")
+
+
+class ThrowInCondition(AdvancedRobot):
+    """A custom event's Condition.test() throws after 30 turns."""
+
+    def run(self):
+        def late():
+            if self.get_time() >= 30:
+                raise RuntimeError("probe: Condition.test")
+            return False
+
+        self.add_custom_event(Condition("late", test=late))
+        while True:
+            self.set_turn_radar_right(45)
+            self.execute()
+
+    def on_scanned_robot(self, event):
+        self.out.print(f"scanned at {self.get_time()}")
+
+
+PROBES = {cls.__name__: cls for cls in (ThrowInScan, ThrowInRun, ThrowWhileBlocked, ThrowInDeathWin, ErrorInScan,
+                                        ThrowInCondition)}
