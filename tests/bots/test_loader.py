@@ -237,6 +237,7 @@ def test_package_module_class() -> None:
     cls = load_bot_class("bots.samples.walls:Walls")
     assert cls.__name__ == "Walls" and cls.__module__ == "bots.samples.walls"
     assert load_bot_class("Walls") is load_bot_class("Walls")  # built-in samples keep no module state
+    assert cls is not load_bot_class("bots.samples.walls:Walls")  # executed afresh: statics per battle
 
 
 def test_a_module_spec_is_executed_afresh_each_time(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:

@@ -282,3 +282,12 @@ def test_a_bot_that_patches_the_samples_cannot_change_other_matches(tmp_path: Pa
     record = next(r for r in ResultStore.open(tmp_path / "out").records() if str(patcher) not in r.bots)
     walls = record.bots.index("Walls")
     assert record.totals[walls].bullet_damage > 0, "Walls played as itself: the patch stayed in the sandbox"
+
+
+def test_a_sandboxed_bot_whose_handlers_raise_goes_on_and_its_exceptions_are_counted() -> None:
+    spec = str(Path(__file__).with_name("probe_bots.py")) + ":ThrowInScan"
+    settings = BattleSettings(num_rounds=2, turn_time_limit=None)
+    inside = create_battle([spec, "SittingDuck"], settings, seed=3).run().to_dict()
+    sandboxed = create_battle([spec, "SittingDuck"], settings, seed=3, sandbox=True).run().to_dict()
+    assert sandboxed == inside
+    assert sandboxed["robots"][0]["handler_exceptions"] > 100 and sandboxed["faults"] == []
