@@ -152,16 +152,31 @@ def percent(share: float) -> str:
     return f"{round(share * 100)}%"
 
 
+RESULTS_HEADERS = ("Robot Name", "    Total Score    ", "Survival", "Surv Bonus", "Bullet Dmg", "Bullet Bonus",
+                   "Ram Dmg * 2", "Ram Bonus", " 1sts ", " 2nds ", " 3rds ")
+"""The results table's column headers, as Robocode writes them (padding included)."""
+
+
+def results_title(num_rounds: int) -> str:
+    """Robocode's first line of the results: 'Results for 1 round', 'Results for 10 rounds'."""
+    return f"Results for {num_rounds} round{'' if num_rounds == 1 else 's'}"
+
+
+def results_rows(results: list[RobotResult]) -> list[list[str]]:
+    """The results table's cells, one list per robot, as Robocode formats them (no share when all scored 0)."""
+    grand_total = sum(r.total_score for r in results)
+    rows = []
+    for r in results:
+        total = str(java_round(r.total_score))
+        if grand_total:
+            total += f" ({percent(r.total_score / grand_total)})"
+        rows.append([f"{placement(r.rank)}: {r.name}", total, *(str(java_round(getattr(r, c))) for c in SCORE_COLUMNS),
+                     str(r.firsts), str(r.seconds), str(r.thirds)])
+    return rows
+
+
 def results_table(results: list[RobotResult], num_rounds: int) -> str:
     """Robocode's results-file text (``-results FILE``), tab-separated, each line ending with a tab."""
-    grand_total = sum(r.total_score for r in results)
-    lines = [f"Results for {num_rounds} rounds",
-             "Robot Name\t    Total Score    \tSurvival\tSurv Bonus\tBullet Dmg\tBullet Bonus\tRam Dmg * 2\t"
-             "Ram Bonus\t 1sts \t 2nds \t 3rds \t"]
-    for r in results:
-        share = r.total_score / grand_total if grand_total else 0.0
-        cells = [f"{placement(r.rank)}: {r.name}", f"{java_round(r.total_score)} ({percent(share)})",
-                 *(str(java_round(getattr(r, c))) for c in SCORE_COLUMNS),
-                 str(r.firsts), str(r.seconds), str(r.thirds)]
-        lines.append("\t".join(cells) + "\t")
+    lines = [results_title(num_rounds), "\t".join(RESULTS_HEADERS) + "\t"]
+    lines += ["\t".join(cells) + "\t" for cells in results_rows(results)]
     return "\n".join(lines) + "\n"

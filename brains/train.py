@@ -213,8 +213,12 @@ def train_nn(settings: TrainSettings, table: Path, out: Path, net: NetSettings |
              pretrain: PretrainSettings | None = None, refine_learning_rate: float | None = None,
              metrics: Path | None = None, cv_table: Path | None = None, resume: bool = False,
              on_round: Callable[[dict], None] | None = None,
-             on_checkpoint: Callable[[Brain], None] | None = None) -> tuple[QNetworkBrain, PretrainResult | None]:
+             on_checkpoint: Callable[[Brain], None] | None = None,
+             on_pretrained: Callable[[PretrainResult], None] | None = None,
+             ) -> tuple[QNetworkBrain, PretrainResult | None]:
     """Pretrain a network on the table at ``table`` (cross-validated), then refine it online.
+
+    ``on_pretrained`` hears the cross-validation's result as pretraining ends, before the first online round.
 
     ``refine_learning_rate`` replaces the cross-validated step size for the online phase (None keeps it);
     ``cv_table`` gets the cross-validation rows as CSV; the pretrained network is also kept at
@@ -240,6 +244,8 @@ def train_nn(settings: TrainSettings, table: Path, out: Path, net: NetSettings |
             write_cv_table(result, Path(cv_table))
         brain.save(pretrained_path(out))
         brain.save(out)
+    if result is not None and on_pretrained is not None:
+        on_pretrained(result)
     if result is not None and on_checkpoint is not None:
         on_checkpoint(brain)  # the pretrained network, before any refinement
     refined = train_online(brain, settings, out, metrics, on_round, on_checkpoint)

@@ -8,28 +8,15 @@ import os
 import sys
 import threading
 from pathlib import Path
-from typing import Annotated, NoReturn
+from typing import Annotated
 
 import typer
 
 from tankarena import experiment_cmd, learn_cmd, replay_cmd, tournament_cmd
+from tankarena.common import aligned_table, check_output_path, echo_rich, fail
 
 app = typer.Typer(name="tankarena", help="Robocode-style tank battles and an RL arena, headless.",
                   no_args_is_help=True, add_completion=False, pretty_exceptions_enable=False)
-
-
-def fail(message: str, code: int = 2) -> NoReturn:
-    """Print a one-line error for people and exit non-zero."""
-    typer.echo(f"error: {message}", err=True)
-    raise typer.Exit(code)
-
-
-def check_output_path(option: str, path: Path) -> None:
-    """Refuse, before any work, an output file whose folder does not exist or that names a folder."""
-    if not path.parent.is_dir():
-        fail(f"{option} {path}: the folder {path.parent} does not exist")
-    if path.is_dir():
-        fail(f"{option} {path} is a folder; name a file")
 
 
 @app.command()
@@ -90,7 +77,43 @@ def battle(
     if as_json:
         typer.echo(json.dumps(outcome.to_dict(), indent=2))
     else:
-        typer.echo(outcome.table(), nl=False)
+        print_results(outcome)
+
+
+def print_results(outcome) -> None:  # noqa: ANN001 - arena types imported lazily
+    """Robocode's results table aligned for a terminal (the file keeps Robocode's tabs), then notes on what it
+    does not say: draws, shared places, a lone robot."""
+    from rich.text import Text
+
+    from arena.scoring import RESULTS_HEADERS, results_rows, results_title
+
+    table = aligned_table(RESULTS_HEADERS, results_rows(outcome.robots))
+    echo_rich(Text(results_title(outcome.settings.num_rounds)), table, *(Text(note) for note in result_notes(outcome)))
+
+
+def result_notes(outcome) -> list[str]:  # noqa: ANN001 - arena types imported lazily
+    """The lines under the results table that explain Robocode's rules where a reader would not guess them."""
+    notes = []
+    if len(outcome.robots) == 1:
+        notes.append("One robot: as in Robocode, it wins each round from its first turn, scoring nothing, and each "
+                     "round counts as a 1st.")
+    else:
+        draws = [r.round + 1 for r in outcome.rounds if r.winner is None]
+        if draws:
+            which = f"Round {draws[0]} was a draw" if len(draws) == 1 else \
+                f"{len(draws)} rounds were draws ({_round_list(draws)})"
+            notes.append(f"{which}: the last robots died in the same turn, and as in Robocode each of them "
+                         "gets a 1st.")
+        places = [r.rank for r in outcome.robots]
+        if len(set(places)) < len(places):
+            notes.append("Equal total scores share the lower place, as in Robocode.")
+    return notes
+
+
+def _round_list(rounds: list[int], shown: int = 10) -> str:
+    """'2, 5, 9' or '2, 5, 9, ... (12 in all)'."""
+    text = ", ".join(str(r) for r in rounds[:shown])
+    return text if len(rounds) <= shown else f"{text}, ... {len(rounds)} in all"
 
 
 def _run_with_progress(the_battle, rounds: int):  # noqa: ANN001, ANN202 - arena types imported lazily

@@ -7,6 +7,8 @@ from typing import Annotated
 
 import typer
 
+from tankarena.common import echo_markdown, fail
+
 
 def experiment(
     name: Annotated[str, typer.Argument(help="The experiment, e.g. 000-table1; 'list' shows them all.")],
@@ -23,15 +25,13 @@ def experiment(
             typer.echo(f"{key:<12} {exp.paper}: {exp.title}")
         return
     if name not in EXPERIMENTS:
-        typer.echo(f"error: no experiment {name!r}; choose one of {', '.join(EXPERIMENTS)} "
-                   "('tankarena experiment list' describes them)", err=True)
-        raise typer.Exit(2)
+        fail(f"no experiment {name!r}; choose one of {', '.join(EXPERIMENTS)} "
+             "('tankarena experiment list' describes them)")
     if repeats < 1:
-        typer.echo(f"error: --repeats must be at least 1, not {repeats}", err=True)
-        raise typer.Exit(2)
+        fail(f"--repeats must be at least 1, not {repeats}")
     chosen = EXPERIMENTS[name]
     directory = out if out is not None else Path("results") / "experiments" / name
     report = run(chosen, repeats, seed, progress=lambda line: typer.echo(line, err=True))
     paths = write_outputs(chosen, report, directory)
-    typer.echo(paths[1].read_text(), nl=False)
+    echo_markdown(paths[1].read_text())
     typer.echo(f"wrote {', '.join(str(p) for p in paths)}")

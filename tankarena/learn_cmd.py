@@ -19,6 +19,8 @@ from typing import Annotated
 
 import typer
 
+from tankarena.common import aligned_table, check_output_path, echo_rich, fail
+
 train_app = typer.Typer(help="Train learning bots: a look-up table, then a network pretrained on it.",
                         no_args_is_help=True)
 
@@ -40,12 +42,6 @@ def register(app: typer.Typer) -> None:
     app.command()(study)
 
 
-def _fail(message: str) -> None:
-    from tankarena.cli import fail
-
-    fail(message)
-
-
 def _need(command: str, *modules: str) -> None:
     """Stop with one line naming the extra to install if a module ``command`` needs is missing."""
     import importlib.util
@@ -53,16 +49,16 @@ def _need(command: str, *modules: str) -> None:
     extras = {"torch": "learn", "matplotlib": "report"}
     for module in modules:
         if importlib.util.find_spec(module) is None:
-            _fail(f"{command} needs {module}: pip install 'tankarena[{extras[module]}]'")
+            fail(f"{command} needs {module}: pip install 'tankarena[{extras[module]}]'")
 
 
 def _floats(text: str, what: str) -> tuple[float, ...]:
     try:
         values = tuple(float(v) for v in text.split(",") if v.strip())
     except ValueError:
-        _fail(f"{what} is a comma-separated list of numbers, like 0.01,0.03, not {text!r}")
+        fail(f"{what} is a comma-separated list of numbers, like 0.01,0.03, not {text!r}")
     if not values:
-        _fail(f"give at least one {what}")
+        fail(f"give at least one {what}")
     return values
 
 
@@ -74,13 +70,11 @@ def _sizes(text: str) -> tuple[int, ...]:
             return tuple(range(low, high + 1))
         return tuple(int(v) for v in text.split(",") if v.strip())
     except ValueError:
-        _fail(f"hidden sizes are a range like 4-25 or a list like 4,8,16, not {text!r}")
+        fail(f"hidden sizes are a range like 4-25 or a list like 4,8,16, not {text!r}")
     return ()
 
 
 def _check_outputs(*paths: Path | None) -> None:
-    from tankarena.cli import check_output_path
-
     for path in paths:
         if path is not None:
             check_output_path("--out" if path is paths[0] else "output", path)
@@ -92,26 +86,34 @@ def _check_opponent(opponent: str) -> None:
     try:
         load_bot_class(opponent)
     except BotLoadError as exc:
-        _fail(str(exc))
+        fail(str(exc))
 
 
 @contextmanager
 def _progress(label: str, total: int, first: int) -> Iterator[Callable[[dict], None]]:
-    """A per-round callback: a progress bar on a terminal, a line every 10% otherwise."""
+    """A per-round callback: a progress bar on a terminal, a line every 10% otherwise. The bar appears with the
+    first round, so that work before it (pretraining) does not sit under a bar that does not move."""
     if sys.stderr.isatty():
         from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
 
         columns = (TextColumn(label), BarColumn(), MofNCompleteColumn(), TimeRemainingColumn(),
                    TextColumn("{task.fields[info]}"))
-        with Progress(*columns, transient=True) as progress:
-            task = progress.add_task(label, total=total, completed=first, info="")
+        progress = Progress(*columns, transient=True)
+        tasks = []
 
-            def advance(row: dict) -> None:
-                info = (f"eps {row['epsilon']:.3f}  reward {row['reward']:+.0f}  "
-                        f"states {row['states_visited']}")
-                progress.update(task, advance=1, info=info)
+        def advance(row: dict) -> None:
+            if not tasks:
+                progress.start()
+                tasks.append(progress.add_task(label, total=total, completed=first, info=""))
+            info = (f"eps {row['epsilon']:.3f}  reward {row['reward']:+.0f}  "
+                    f"states {row['states_visited']}")
+            progress.update(tasks[0], advance=1, info=info)
 
+        try:
             yield advance
+        finally:
+            if tasks:
+                progress.stop()
         return
     step = max(total // 10, 1)
 
@@ -137,7 +139,7 @@ def _pilot(turns_per_action: int, rewards: str, win_reward: float | None, death_
         terminal = {"win": win_reward, "death": death_reward}
         return replace(pilot, rewards=replace(pilot.rewards, **{k: v for k, v in terminal.items() if v is not None}))
     except ValueError as exc:
-        _fail(str(exc))
+        fail(str(exc))
 
 
 Gun = Annotated[str, typer.Option(help="How the shared gun aims: head-on, linear or circular.")]
@@ -205,15 +207,15 @@ def train_lut(
                                  checkpoint_every)
         first = LookupTableBrain.load(out).rounds_trained if resume and out.is_file() else 0
     except (ValueError, BrainFileError) as exc:
-        _fail(str(exc))
+        fail(str(exc))
     if out.exists() and not resume:
-        _fail(f"{out} exists: continue its training with --resume, or name a new --out")
+        fail(f"{out} exists: continue its training with --resume, or name a new --out")
     started = time.perf_counter()
     try:
         with _progress("train lut", rounds, first) as on_round:
             run(settings, out, tabular, metrics, resume=resume, on_round=on_round)
     except (ValueError, BrainFileError) as exc:
-        _fail(str(exc))
+        fail(str(exc))
     except KeyboardInterrupt:
         typer.echo(f"\ninterrupted: continue from the last checkpoint with --resume --out {out}", err=True)
         raise typer.Exit(130) from None
@@ -270,7 +272,7 @@ def train_nn(
     from brains.base import BrainFileError
     from brains.lut import LookupTableBrain
     from brains.nn import NetSettings, QNetworkBrain
-    from brains.pretrain import PretrainSettings
+    from brains.pretrain import PretrainResult, PretrainSettings
     from brains.specs import trained_pilot
     from brains.train import Exploration, TrainSettings
     from brains.train import train_nn as run
@@ -296,32 +298,34 @@ def train_nn(
 
             pilot = replace(pilot, fire=FireRule(aim=gun, fixed_power=power))
         elif power is not None:
-            _fail("--power changes the gun: give --gun too")
+            fail("--power changes the gun: give --gun too")
         settings = TrainSettings(opponent, rounds, seed, exploration, pilot, max_turns or None, checkpoint_every)
         first = QNetworkBrain.load(out).rounds_trained if resume and out.is_file() else 0
     except (ValueError, BrainFileError) as exc:
-        _fail(str(exc))
+        fail(str(exc))
     started = time.perf_counter()
+
+    def pretrained(result: PretrainResult) -> None:
+        typer.echo(f"pretraining (cross-validation and the final fit): {time.perf_counter() - started:.0f} s",
+                   err=True)
+        c = result.chosen
+        typer.echo(f"cross-validation: {c.hidden} hidden neurons, step size {c.learning_rate:g}, momentum "
+                   f"{c.momentum:g}: training RMS {c.train_rms:.3f}, validation RMS {c.validation_rms:.3f} "
+                   f"(all rows in {cv_table})", err=True)
+
     try:
         if first == 0:
             grid = len(pretrain.hidden_sizes) * len(pretrain.learning_rates) * len(pretrain.momenta)
             typer.echo(f"pretraining on {from_lut}: {grid} settings x {folds} folds", err=True)
         with _progress("train nn", rounds, first) as on_round:
-            _, result = run(settings, from_lut, out, net, pretrain, refine_learning_rate or None, metrics,
-                            cv_table, resume=resume, on_round=on_round)
+            run(settings, from_lut, out, net, pretrain, refine_learning_rate or None, metrics, cv_table,
+                resume=resume, on_round=on_round, on_pretrained=pretrained)
     except (ValueError, BrainFileError) as exc:
-        _fail(str(exc))
+        fail(str(exc))
     except KeyboardInterrupt:
         typer.echo(f"\ninterrupted: continue from the last checkpoint with --resume --out {out}", err=True)
         raise typer.Exit(130) from None
-    seconds = time.perf_counter() - started
     refining = _last_seconds(metrics) if rounds > first else 0.0
-    if result is not None:
-        typer.echo(f"pretraining (cross-validation and the final fit): {seconds - refining:.0f} s", err=True)
-        c = result.chosen
-        typer.echo(f"cross-validation: {c.hidden} hidden neurons, step size {c.learning_rate:g}, momentum "
-                   f"{c.momentum:g}: training RMS {c.train_rms:.3f}, validation RMS {c.validation_rms:.3f} "
-                   f"(all rows in {cv_table})", err=True)
     _summary("model", out, metrics, rounds, first, refining)
 
 
@@ -344,6 +348,8 @@ def compare(
     """Compare learned bots against one opponent: greedy win rates with 95% Wilson intervals."""
     from dataclasses import replace
 
+    from rich.text import Text
+
     from arena.envs.macro import FireRule
     from brains.base import BrainFileError
     from brains.baselines import BASELINES, baseline_brain
@@ -352,15 +358,15 @@ def compare(
     from tournaments.stats import wilson_interval
 
     if rounds < 1:
-        _fail(f"--rounds must be at least 1, not {rounds}")
+        fail(f"--rounds must be at least 1, not {rounds}")
     if power is not None and gun is None:
-        _fail("--power changes the gun: give --gun too")
+        fail("--power changes the gun: give --gun too")
     _check_opponent(opponent)
     try:
         brains = [(spec_name(spec), spec, load_brain(spec)) for spec in specs]
         override = FireRule(aim=gun, fixed_power=power) if gun is not None else None
     except (ValueError, BrainFileError) as exc:
-        _fail(str(exc))
+        fail(str(exc))
     if report is not None:
         _need("compare --report", "matplotlib")
     if any(spec.strip().lower().startswith("nn:") for spec in specs):
@@ -381,20 +387,27 @@ def compare(
             brains.append((name, "(baseline)", baseline_brain(name, seed)))
             pilots[name] = reference
     if not brains:
-        _fail("name at least one learned bot (lut:table.npz, nn:model.pt), or keep the baselines")
+        fail("name at least one learned bot (lut:table.npz, nn:model.pt), or keep the baselines")
     from brains.report import ComparisonRow
 
     rows = []
-    width = max(len(label) for label, _, _ in brains) + 2
-    for label, spec, brain in brains:
+    cells = []
+    for number, (label, spec, brain) in enumerate(brains, 1):
         pilot = pilots[label]
+        typer.echo(f"compare: {number}/{len(brains)} {label} ({rounds} rounds)", err=True)
         evaluation = evaluate(brain, opponent, rounds, seed, name=label, pilot=pilot, keep_learning=keep_learning)
         low, high = wilson_interval(evaluation.wins, evaluation.rounds)
         rows.append(ComparisonRow(label, spec, rounds, evaluation.wins, (low, high), evaluation.mean_reward,
                                   evaluation.mean_turns, rounds / evaluation.seconds, pilot.fire.describe()))
-        typer.echo(f"{label:<{width}} {evaluation.wins:>5}/{rounds} won  {evaluation.win_rate:6.1%}  "
-                   f"95% CI [{low:.1%}, {high:.1%}]  mean reward {evaluation.mean_reward:+7.1f}  "
-                   f"gun {pilot.fire.describe()}")
+        cells.append([label, f"{evaluation.wins}/{rounds}", f"{evaluation.win_rate:.1%}",
+                      f"{low:.1%}-{high:.1%}", f"{evaluation.mean_reward:+.1f}", pilot.fire.describe()])
+    headers = ["Bot", "Won", "Win rate", "95% CI", "Mean reward", "Gun"]
+    guns = {row[-1] for row in cells}
+    if len(guns) == 1:  # one gun for all: said once, under the table
+        table = aligned_table(headers[:-1], [row[:-1] for row in cells])
+        echo_rich(table, Text(f"gun: {guns.pop()} (every bot)"))
+    else:
+        echo_rich(aligned_table(headers, cells, text_columns=(0, 5)))
     if report is not None:
         path = _write_report(report, rows, brains, opponent, rounds, seed, keep_learning)
         typer.echo(f"report: {path}", err=True)
@@ -466,10 +479,10 @@ def study(
     from brains.study_report import write_study_report
 
     if scale not in SCALES:
-        _fail(f"--scale is {' or '.join(SCALES)}, not {scale!r}")
+        fail(f"--scale is {' or '.join(SCALES)}, not {scale!r}")
     _check_opponent(opponent)
     if seeds < 1:
-        _fail(f"--seeds must be at least 1, not {seeds}")
+        fail(f"--seeds must be at least 1, not {seeds}")
     given = {"lut_rounds": lut_rounds, "nn_rounds": nn_rounds, "checkpoint_every": checkpoint_every,
              "seed_reward_rounds": seed_reward_rounds}
     sizes = {**SCALES[scale], **{k: v for k, v in given.items() if v is not None}}
@@ -479,7 +492,7 @@ def study(
                              seed_reward_seeds=tuple(range(1, seed_reward_seeds + 1)),
                              **sizes)  # type: ignore[arg-type]
     except ValueError as exc:
-        _fail(str(exc))
+        fail(str(exc))
     workers = workers or default_workers()
     started = time.perf_counter()
     try:
@@ -487,7 +500,7 @@ def study(
             run = run_study(config, out, workers, on_progress,
                             lambda job, why: typer.echo(f"failed: {job}: {why} (the other jobs go on)", err=True))
     except ValueError as exc:
-        _fail(str(exc))
+        fail(str(exc))
     except KeyboardInterrupt:
         typer.echo(f"\ninterrupted: run the same command again to resume the study in {out}", err=True)
         raise typer.Exit(130) from None

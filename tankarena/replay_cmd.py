@@ -8,6 +8,8 @@ from typing import TYPE_CHECKING, Annotated
 
 import typer
 
+from tankarena.common import fail
+
 if TYPE_CHECKING:
     from PIL import Image
 
@@ -40,8 +42,6 @@ def replay(
                          "n skips to the next round, q quits.")] = False,
 ) -> None:
     """Replay a recorded battle: as an animation, as PNG frames or in a window (without any: describe it)."""
-    from tankarena.cli import fail
-
     if step < 1:
         fail(f"--step must be at least 1, not {step}")
     if not fps > 0:
@@ -93,8 +93,6 @@ def describe(recording: Recording, file: Path) -> str:
 def live_outputs(battle: Battle, record: Path | None, watch: bool, tps: float
                  ) -> Callable[[BattleResults], None]:
     """Attach ``battle``'s recorder and window; returns what to call with the results when it is over."""
-    from tankarena.cli import fail
-
     if watch and not tps > 0:
         fail(f"--tps must be positive, not {tps}")
     if record is not None and not record.parent.is_dir():
@@ -124,8 +122,6 @@ def live_outputs(battle: Battle, record: Path | None, watch: bool, tps: float
 
 def _open(file: Path, round_num: int | None) -> Recording:
     from arena.recording import RecordingError, open_recording
-    from tankarena.cli import fail
-
     try:
         return open_recording(file, rounds=None if round_num is None else [round_num - 1])
     except RecordingError as exc:
@@ -142,8 +138,6 @@ def _round_list(rounds: list[int]) -> str:
 
 def _renderer(recording: Recording, scale: float):  # noqa: ANN202 - arena.render is imported lazily
     from arena.render import Renderer
-    from tankarena.cli import fail
-
     try:
         settings = recording.settings
         return Renderer(settings.width, settings.height, scale, settings.num_rounds)
@@ -152,8 +146,6 @@ def _renderer(recording: Recording, scale: float):  # noqa: ANN202 - arena.rende
 
 
 def _write_pngs(recording: Recording, rounds: list[int], every: int, folder: Path, scale: float) -> int:
-    from tankarena.cli import fail
-
     renderer = _renderer(recording, scale)
     try:
         folder.mkdir(parents=True, exist_ok=True)
@@ -173,8 +165,6 @@ def _write_pngs(recording: Recording, rounds: list[int], every: int, folder: Pat
 def _write_animation(recording: Recording, rounds: list[int], step: int, fps: float, scale: float,
                      out: Path) -> int:
     """Write a GIF (or an animated PNG for a .png name) with one palette for all frames; returns the count."""
-    from tankarena.cli import fail
-
     try:
         from PIL import Image
     except ImportError:
@@ -226,8 +216,6 @@ def _with_last(frames: range, step: int) -> list[int]:
 
 
 def _open_viewer(width: int, height: int, num_rounds: int, tps: float, scale: float | None):  # noqa: ANN202
-    from tankarena.cli import fail
-
     try:
         from arena.render import Viewer
 

@@ -10,6 +10,8 @@ from typing import Annotated, Any
 
 import typer
 
+from tankarena.common import fail
+
 _STORED = "; with --resume: the stored value"
 
 
@@ -60,7 +62,6 @@ def tournament(
              "them in the workers, for your own bots, faster.")] = True,
 ) -> None:
     """Run a tournament: every match's result appended to --out as it ends, then a summary and report."""
-    from tankarena.cli import fail
     from tournaments import RunOptions, run_tournament
     from tournaments.backends import BACKENDS
     from tournaments.progress import ProgressBar, ProgressLines
@@ -115,7 +116,6 @@ def report(
     directory: Annotated[Path, typer.Argument(help="A tournament's results directory (its --out).")],
 ) -> None:
     """Rebuild a tournament's summary.json, summary.csv, report.md and heatmap from its match lines alone."""
-    from tankarena.cli import fail
     from tournaments import summarize
     from tournaments.report import write_reports
     from tournaments.store import ResultStore, StoreError

@@ -41,12 +41,74 @@ def tankarena(*args: str, **kwargs) -> subprocess.CompletedProcess:
     return subprocess.run([sys.executable, "-m", "tankarena", *args], cwd=ROOT, timeout=120, **kwargs)
 
 
-def test_battle_prints_robocodes_results_table():
-    result = runner.invoke(app, ["battle", "SpinBot", "SittingDuck", "--rounds", "2", "--seed", "1"])
+def right_edges(line: str) -> set[int]:
+    """The columns where the words of a line end."""
+    return {i + 1 for i, char in enumerate(line) if char != " " and (i + 1 == len(line) or line[i + 1] == " ")}
+
+
+def results_rows(output: str) -> tuple[list[str], list[str]]:
+    """The header lines and the robot rows of the results table printed for a terminal."""
+    lines = output.splitlines()
+    rule = next(i for i, line in enumerate(lines) if line.startswith("───"))
+    rows = [line for line in lines[rule + 1:] if line[:1].isdigit()]
+    return lines[1:rule], rows
+
+
+def test_battle_prints_the_results_aligned_under_their_headers_and_the_file_keeps_robocodes_tabs(tmp_path):
+    out = tmp_path / "results.txt"
+    result = runner.invoke(app, ["battle", "SpinBot", "SittingDuck", "--rounds", "2", "--seed", "1",
+                                 "--results", str(out)])
     assert result.exit_code == 0, result.output
-    lines = result.stdout.splitlines()
-    assert lines[0] == "Results for 2 rounds"
-    assert lines[2].startswith("1st: SpinBot\t360 (100%)\t100\t20\t200\t40\t")
+    assert result.stdout.splitlines()[0] == "Results for 2 rounds"
+    headers, rows = results_rows(result.stdout)
+    assert rows[0].split()[:4] == ["1st:", "SpinBot", "360", "(100%)"] and "\t" not in result.stdout
+    name_width = max(len(" ".join(row.split()[:2])) for row in rows)
+    value_columns = set.intersection(*(right_edges(row) for row in rows)) - set(range(name_width + 1))
+    assert len(value_columns) == 10  # total, the six score parts, 1sts, 2nds, 3rds: each under one edge
+    assert value_columns <= right_edges(headers[-1])  # and that edge is where its header ends
+    file_lines = out.read_text().splitlines()
+    assert file_lines[1].startswith("Robot Name\t    Total Score    \tSurvival\t")
+    assert file_lines[2].startswith("1st: SpinBot\t360 (100%)\t100\t20\t200\t40\t")
+
+
+def test_a_melee_table_fits_80_columns_with_every_column():
+    result = runner.invoke(app, ["battle", "SpinBot", "Walls", "Crazy", "Tracker", "RamFire", "Fire", "Corners",
+                                 "SittingDuck", "--rounds", "1", "--seed", "2"])
+    assert result.exit_code == 0, result.output
+    headers, rows = results_rows(result.stdout)
+    assert len(rows) == 8 and all(len(line) <= 80 for line in result.stdout.splitlines())
+    assert "3rds" in headers[-1] and all(len(row.split()) == 13 for row in rows)  # rank, name, 11 values
+
+
+def test_one_round_is_worded_as_robocode_words_it(tmp_path):
+    out = tmp_path / "results.txt"
+    result = runner.invoke(app, ["battle", "SpinBot", "Walls", "--rounds", "1", "--seed", "1", "--results",
+                                 str(out)])
+    assert result.stdout.startswith("Results for 1 round\n") and out.read_text().startswith("Results for 1 round\n")
+
+
+def test_a_draw_credits_each_robot_with_a_1st_as_robocode_does_and_says_so(tmp_path):
+    # two SittingDucks are zapped for inactivity in the same turns and die together (real Robocode 1.9.3.9:
+    # '2nd: sample.SittingDuck (2)\t0\t0\t0\t0\t0\t0\t0\t2\t0\t0' for both, over 2 rounds)
+    out = tmp_path / "results.txt"
+    result = runner.invoke(app, ["battle", "SittingDuck", "SittingDuck", "--rounds", "2", "--seed", "1",
+                                 "--results", str(out)])
+    assert result.exit_code == 0, result.output
+    for line in out.read_text().splitlines()[2:]:
+        assert line.split("\t")[1:] == ["0", "0", "0", "0", "0", "0", "0", "2", "0", "0", ""]
+        assert line.startswith("2nd: SittingDuck")
+    assert "2 rounds were draws (1, 2): the last robots died in the same turn" in result.stdout
+    assert "each of them gets a 1st" in result.stdout and "share the lower place" in result.stdout
+
+
+def test_a_one_robot_battle_plays_as_in_robocode_and_says_what_it_scored(tmp_path):
+    # real Robocode 1.9.3.9 with only sample.SpinBot, 3 rounds: '1st: sample.SpinBot\t0\t...\t3\t0\t0', and
+    # each round lasts 151 turns, the victory lap, as here
+    out = tmp_path / "results.txt"
+    result = runner.invoke(app, ["battle", "SpinBot", "--rounds", "3", "--seed", "1", "--results", str(out)])
+    assert result.exit_code == 0, result.output
+    assert out.read_text().splitlines()[2] == "1st: SpinBot\t0\t0\t0\t0\t0\t0\t0\t3\t0\t0\t"
+    assert "One robot: as in Robocode, it wins each round from its first turn" in result.stdout
 
 
 def test_battle_json_and_results_file(tmp_path):
@@ -115,7 +177,7 @@ def test_a_bot_calling_sys_exit_is_stopped_and_the_battle_prints_its_results(tmp
     bot.write_text(UNRULY_BOTS)
     result = runner.invoke(app, ["battle", f"{bot}:Exiter", "SpinBot", "--rounds", "2", "--seed", "1"])
     assert result.exit_code == 0, result.output
-    assert result.stdout.splitlines()[2].startswith("1st: SpinBot")
+    assert results_rows(result.stdout)[1][0].startswith("1st: SpinBot")
     assert "warning: Exiter was stopped in round 1" in result.stderr and "SystemExit: 3" in result.stderr
 
 
@@ -130,7 +192,7 @@ def test_a_reader_that_goes_away_ends_the_battle_quietly_with_its_files_written(
         os.close(write_end)
     assert done.returncode == 141
     assert "Traceback" not in done.stderr and "Exception ignored" not in done.stderr
-    assert out.read_text().startswith("Results for 1 rounds")
+    assert out.read_text().startswith("Results for 1 round\n")
 
 
 def test_a_thread_a_bot_left_running_does_not_keep_the_command_alive(tmp_path):

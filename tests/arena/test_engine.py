@@ -163,7 +163,7 @@ def test_results_table_format():
     results = create_battle([FireAlways, Duck], BattleSettings(num_rounds=1), seed=2,
                             positions=[(100, 300, 90), (400, 300, 0)]).run()
     lines = results.table().splitlines()
-    assert lines[0] == "Results for 1 rounds"
+    assert lines[0] == "Results for 1 round"  # as Robocode words it
     assert lines[2] == "1st: FireAlways\t180 (100%)\t50\t10\t100\t20\t0\t0\t1\t0\t0\t"
     assert lines[3].startswith("2nd: Duck\t0 (0%)\t")
 

@@ -27,6 +27,9 @@ def test_train_resume_pretrain_refine_and_compare(tmp_path) -> None:
                                  "--epochs", "2", *FAST])
     assert result.exit_code == 0, result.output
     assert "cross-validation: " in result.output
+    order = [result.output.index(text) for text in ("pretraining on", "pretraining (cross-validation",
+                                                     "cross-validation: ", "train nn: 1/3 rounds", "train nn: 3/3")]
+    assert order == sorted(order)  # said in the order the work happens: pretraining, then the rounds
     brain = QNetworkBrain.load(model)
     assert brain.rounds_trained == 3 and len(brain.pretraining["rows"]) == 2
     assert (tmp_path / "m.cv.csv").read_text().startswith("hidden,learning_rate,momentum")
@@ -37,7 +40,11 @@ def test_train_resume_pretrain_refine_and_compare(tmp_path) -> None:
     assert result.exit_code == 0, result.output
     assert "lut:t" in result.output and "nn:m" in result.output
     assert all(name in result.output for name in ("zero", "random", "towards", "away"))
-    assert "gun head-on, power 3 up to 300 px, else 2" in result.output
+    assert "gun: head-on, power 3 up to 300 px, else 2 (every bot)" in result.output
+    rows = [line.split() for line in result.stdout.splitlines() if line.startswith(("lut:", "nn:", "zero"))]
+    assert [row[0] for row in rows] == ["lut:t", "nn:m", "zero"] and all(row[1].endswith("/3") for row in rows)
+    assert len({result.stdout.splitlines()[i].index("/3") for i, line in enumerate(result.stdout.splitlines())
+                if "/3 " in line}) == 1  # the win counts sit in one column
     text = (report / "report.md").read_text()
     assert "95% Wilson interval" in text and "cumulative_reward.png" in text and "cv_rms_nn_m.png" in text
     assert {p.name for p in report.glob("*.png")} >= {"cumulative_reward.png", "win_rate.png", "td_error.png"}

@@ -125,13 +125,17 @@ def test_the_navigator_gains_experience_without_collisions() -> None:
     assert all(np.linalg.norm(w) == pytest.approx(1.0) for w in scene)
 
 
-def test_an_experiment_writes_its_table_and_plot(tmp_path) -> None:  # noqa: ANN001 - pytest fixture
+def tiny_experiment() -> Experiment:
     def build() -> tuple:
         env = WallFollowingEnv()
         return env, wall_agent(env, "q-learning"), LearnedCriterion(200, budget=3000)
 
-    tiny = Experiment("tiny", "A tiny check", "000 Table 1",
+    return Experiment("tiny", "A tiny check", "000 Table 1",
                       lambda: [Condition("Q-learning", build, {"time": "00:29:37"})])
+
+
+def test_an_experiment_writes_its_table_and_plot(tmp_path) -> None:  # noqa: ANN001 - pytest fixture
+    tiny = tiny_experiment()
     report = run(tiny, repeats=2, seed=0)
     paths = write_outputs(tiny, report, tmp_path)
     assert [p.exists() for p in paths] == [True, True, True]
@@ -144,3 +148,21 @@ def test_the_experiment_command_lists_and_refuses_unknown_names() -> None:
     assert listed.exit_code == 0 and "000-table1" in listed.output and "001-fig3" in listed.output
     wrong = runner.invoke(app, ["experiment", "000-table9"])
     assert wrong.exit_code == 2 and "choose one of" in wrong.output
+
+
+@pytest.mark.parametrize("terminal", [True, False])
+def test_the_experiment_command_renders_its_table_on_a_terminal_and_prints_markdown_elsewhere(
+        tmp_path, monkeypatch, terminal) -> None:  # noqa: ANN001 - pytest fixtures
+    import brains.papers
+    import tankarena.common
+
+    monkeypatch.setitem(brains.papers.EXPERIMENTS, "tiny", tiny_experiment())
+    monkeypatch.setattr(tankarena.common, "stdout_is_terminal", lambda: terminal)
+    result = CliRunner().invoke(app, ["experiment", "tiny", "--repeats", "1", "--out", str(tmp_path)])
+    assert result.exit_code == 0, result.output
+    markdown = (tmp_path / "table.md").read_text()
+    if terminal:  # drawn: no markdown pipes or rules left, the rows still there
+        assert "| Q-learning |" not in result.stdout and "|---" not in result.stdout
+        assert "Q-learning" in result.stdout and "00:29:37" in result.stdout
+    else:
+        assert result.stdout.startswith(markdown)
