@@ -87,6 +87,8 @@ def tournament(
             fail("--resume needs the --out directory of the tournament to finish")
         out = Path("results") / f"{mode or 'round-robin'}-{time.strftime('%Y%m%d-%H%M%S')}"
     resuming = resume and (out / CONFIG_FILE).exists()
+    if resume and not resuming and not bots:
+        fail(f"--resume: {out} holds no tournament (no {CONFIG_FILE}); name the bots to start one there")
     try:  # the options first: a wrong one is refused before any bot is loaded
         options = RunOptions(backend=backend, workers=workers, memory_limit_mb=memory_limit or None,  # type: ignore[arg-type]
                              match_timeout=match_timeout or None, ray_address=ray_address, sandbox=sandbox)

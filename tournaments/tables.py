@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from rich import box
 from rich.console import Console
 from rich.table import Table
 
@@ -24,11 +25,14 @@ def print_summary(summary: Summary, console: Console) -> None:
 def ranking_table(summary: Summary) -> Table:
     """One row per bot, best first."""
     table = Table(title=f"{summary.config.mode}: {summary.played_rounds} of {summary.scheduled_rounds} "
-                        f"rounds")
+                        f"rounds", title_justify="left", box=box.SIMPLE_HEAD, show_edge=False, pad_edge=False,
+                  padding=0)
     names = summary.config.labels
+    longest_name = min(max(len(name) for name in names.values()), 24)
     for header in ("#", "Bot", "APS", "PWIN", "Surv", "Rating", "Win% [95% CI]", "Score", "Faults"):
-        table.add_column(header, justify="left" if header in ("Bot", "Faults") else "right",
-                         no_wrap=header != "Faults")
+        text = header in ("Bot", "Faults")  # these wrap (at spaces) to fit; the figures never break
+        table.add_column(header, justify="left" if text else "right", no_wrap=not text, overflow="fold",
+                         min_width={"Bot": longest_name, "Faults": len(header)}.get(header))
     for row in summary.rows:
         problems = [f"{count} {reason}" for reason, count in row.faults.items()]
         if row.failed_matches:

@@ -32,6 +32,7 @@ def _run(*args: str) -> tuple[int, str]:
     (["tournament", "SpinBot", "Fire", "--width", "50"], "width must be between"),
     (["tournament", "SpinBot"], "at least 2 bots"),
     (["tournament", "--resume"], "--resume needs the --out"),
+    (["tournament", "--resume", "--out", "/nonexistent/missing"], "/nonexistent/missing holds no tournament"),
     (["tournament", "SpinBot", "Fire", "--match-timeout", "-1"], "the match timeout is a number of seconds above 0"),
     (["tournament", "SpinBot", "Fire", "--match-timeout", "nan"], "the match timeout is a number of seconds"),
     (["tournament", "SpinBot", "Fire", "--memory-limit", "-5"], "the memory limit is a number of MB above 0"),

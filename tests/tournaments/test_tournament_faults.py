@@ -57,3 +57,20 @@ def test_the_serial_backend_records_a_raising_bot(tmp_path: Path) -> None:
     assert summary.complete and not summary.failures
     assert summary.rows[0].bot == "Fire"
     assert summary.rows[1].faults["exception"] >= 1
+
+
+def test_the_ranking_keeps_every_column_and_the_faults_in_80_columns(tmp_path: Path) -> None:
+    from rich.console import Console
+
+    from tournaments.tables import ranking_table
+
+    summary = run_tournament(small_config(spec("Raiser"), "SmoothSpinBot", "Walls", "Crazy", "Tracker", "Fire",
+                                          rounds=1, mode="melee"), tmp_path, RunOptions(backend="serial"))
+    console = Console(width=80, record=True)
+    console.print(ranking_table(summary))
+    lines = console.export_text().splitlines()
+    assert all(len(line.rstrip()) <= 80 for line in lines)
+    assert lines[1].split() == ["#", "Bot", "APS", "PWIN", "Surv", "Rating", "Win%", "[95%", "CI]", "Score", "Faults"]
+    raiser = next(line for line in lines if "Raiser" in line)
+    assert raiser.split()[-1] == "exception"  # its faults, in the last column
+    assert any(line.split()[1:2] == ["SmoothSpinBot"] for line in lines)  # a long name is not broken
