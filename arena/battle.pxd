@@ -25,7 +25,7 @@ cdef class _RobotPeer:
 cdef class _BulletPeer:
     cdef public _RobotPeer owner, victim
     cdef public object bullet, state, line
-    cdef public double x, y, last_x, last_y, heading, power, speed, step_x, step_y
+    cdef public double x, y, last_x, last_y, heading, power, speed, step_x, step_y, victim_dx, victim_dy
     cdef public int frame
     cdef public bint active
 

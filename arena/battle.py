@@ -174,7 +174,7 @@ class _BulletPeer:
     """The engine's side of one bullet."""
 
     __slots__ = ("owner", "bullet", "x", "y", "last_x", "last_y", "heading", "power", "speed", "step_x", "step_y",
-                 "state", "frame", "victim", "line", "active")
+                 "state", "frame", "victim", "line", "active", "victim_dx", "victim_dy")
 
     def __init__(self, owner: _RobotPeer, bullet: Bullet, x: float, y: float, heading: float,
                  power: float) -> None:
@@ -193,6 +193,9 @@ class _BulletPeer:
         """Still flying: 'fired' or 'moving'."""
         self.frame = 0
         self.victim: _RobotPeer | None = None
+        self.victim_dx = self.victim_dy = 0.0
+        """Where on its victim a bullet hit, from the victim's centre: its explosion is drawn there as the victim
+        moves on (Robocode's paint position)."""
         self.line = (x, y, x, y)
 
     def hit(self, state: str) -> None:
@@ -411,9 +414,16 @@ class Battle:
                           r.commands.colors.gun, r.commands.colors.radar, r.commands.colors.bullet,
                           r.commands.colors.scan)
             for r in self.robots)
-        bullets = tuple(BulletSnapshot(b.owner.index, b.x, b.y, b.heading, b.power, b.state, b.frame,
+        bullets = tuple(BulletSnapshot(b.owner.index, *self._paint_position(b), b.heading, b.power, b.state, b.frame,
                                        None if b.victim is None else b.victim.index) for b in self.bullets)
         return TurnSnapshot(self.round_num, self.time, robots, bullets, self.obstacles)
+
+    @staticmethod
+    def _paint_position(bullet: _BulletPeer) -> tuple[float, float]:
+        """Where a bullet is drawn: where it is, or once it hit a robot, the same spot on the robot as it moves."""
+        if bullet.state == "hit_victim" and bullet.victim is not None:
+            return bullet.victim.x + bullet.victim_dx, bullet.victim.y + bullet.victim_dy
+        return bullet.x, bullet.y
 
     def round_score(self, index: int) -> float:
         """Robot ``index``'s Robocode score so far in the current round (what reward functions read)."""
@@ -619,6 +629,7 @@ class Battle:
                                               energy=victim.energy, bullet=bullet.bullet))
         if abs(bullet.last_x - victim.box_x) <= _HALF and abs(bullet.last_y - victim.box_y) <= _HALF:
             bullet.x, bullet.y = bullet.last_x, bullet.last_y
+        bullet.victim_dx, bullet.victim_dy = bullet.x - victim.x, bullet.y - victim.y
 
     def _check_bullet_hits_bullet(self, bullet: _BulletPeer) -> None:
         ax0, ay0, ax1, ay1 = bullet.line

@@ -60,7 +60,7 @@ class DrawBackend(Protocol):
         """A straight line, ``width`` in battlefield pixels."""
 
     def text(self, position: Point, text: str, color: RGB, size: float, anchor: str = "center") -> None:
-        """Text of ``size`` battlefield pixels; ``anchor`` is 'center' or 'topleft'."""
+        """Text of ``size`` battlefield pixels; ``anchor`` is 'center' or 'topleft'; kept inside the canvas."""
 
 
 def _pygame() -> Any:
@@ -126,7 +126,7 @@ class PygameBackend:
         x, y = self.to_screen(position)
         rect = image.get_rect(center=(round(x), round(y))) if anchor == "center" \
             else image.get_rect(topleft=(round(x), round(y)))
-        self.surface.blit(image, rect)
+        self.surface.blit(image, rect.clamp(self.surface.get_rect()))  # a name at a wall stays in the image
 
 
 # --- what a battle looks like -------------------------------------------------------------------------------
@@ -212,17 +212,25 @@ def draw_tank(backend: DrawBackend, robot: RobotSnapshot) -> None:
     backend.outline(dish, colors["radar_edge"])
 
 
-def draw_labels(backend: DrawBackend, robot: RobotSnapshot) -> None:
-    """Energy bar and value above the tank, its name below."""
+LABEL_ROOM = 42.0
+"""Battlefield pixels a label stack (energy bar and value, or name) needs beside a tank to fit in the image."""
+
+
+def draw_labels(backend: DrawBackend, robot: RobotSnapshot, height: float = math.inf) -> None:
+    """Energy bar and value above the tank, its name below; near the top or bottom wall of a ``height``-high
+    field, all of them on the side that has room, so that none is drawn outside the image."""
     x, y = robot.x, robot.y
+    side = -1.0 if y + LABEL_ROOM > height else 1.0  # the energy stack above the tank (1) or below it (-1)
+    name_side = 1.0 if y - LABEL_ROOM + 6 < 0 else -1.0
     fraction = max(0.0, min(robot.energy / 100.0, 1.0))
     bar = _BARS[0] if fraction > 0.5 else _BARS[1] if fraction > 0.25 else _BARS[2]
-    backend.polygon([(x - 18, y + 23), (x - 18, y + 27), (x + 18, y + 27), (x + 18, y + 23)], _BARS[3])
+    near, far = y + side * 23, y + side * 27
+    backend.polygon([(x - 18, near), (x - 18, far), (x + 18, far), (x + 18, near)], _BARS[3])
     if fraction > 0:
         right = x - 18 + 36 * fraction
-        backend.polygon([(x - 18, y + 23), (x - 18, y + 27), (right, y + 27), (right, y + 23)], bar)
-    backend.text((x, y + 35), f"{robot.energy:.1f}", TEXT_COLOR, 13)
-    backend.text((x, y - 29), robot.name, TEXT_COLOR, 13)
+        backend.polygon([(x - 18, near), (x - 18, far), (right, far), (right, near)], bar)
+    backend.text((x, y + side * 35), f"{robot.energy:.1f}", TEXT_COLOR, 13)
+    backend.text((x, y + name_side * (29 if name_side != side else 47)), robot.name, TEXT_COLOR, 13)
 
 
 def draw_bullet(backend: DrawBackend, bullet: BulletSnapshot, color: RGB) -> None:
@@ -289,8 +297,9 @@ def draw_beams(backend: DrawBackend, beams: Beams) -> None:
 
 
 def draw_battle(backend: DrawBackend, snapshot: TurnSnapshot, deaths: Mapping[int, int],
-                beams: Sequence[Beams] = ()) -> None:
-    """A whole turn: ground, obstacles, radar sweeps, laser beams, tanks, bullets, explosions, bars and names."""
+                beams: Sequence[Beams] = (), height: float = math.inf) -> None:
+    """A whole turn: ground, obstacles, radar sweeps, laser beams, tanks, bullets, explosions, bars and names
+    (kept inside a ``height``-high field)."""
     backend.fill(BACKGROUND)
     draw_obstacles(backend, snapshot.obstacles)
     robots = snapshot.robots
@@ -310,7 +319,7 @@ def draw_battle(backend: DrawBackend, snapshot: TurnSnapshot, deaths: Mapping[in
             draw_explosion(backend, (robots[index].x, robots[index].y), 40, age / DEATH_EXPLOSION_TURNS)
     for robot in robots:
         if robot.alive:
-            draw_labels(backend, robot)
+            draw_labels(backend, robot, height)
 
 
 class DeathClock:
@@ -359,7 +368,7 @@ class Renderer:
     def draw_surface(self, snapshot: TurnSnapshot, deaths: Mapping[int, int] | None = None,
                      beams: Sequence[Beams] = ()) -> pygame.Surface:
         """Draw a turn onto :attr:`surface` (``deaths``: robot index -> turn it died; ``beams``: laser fans)."""
-        draw_battle(self.backend, snapshot, deaths or {}, beams)
+        draw_battle(self.backend, snapshot, deaths or {}, beams, self.height)
         self.backend.text((6, self.height - 6), self.heading(snapshot), TEXT_COLOR, 18, anchor="topleft")
         return self.surface
 

@@ -89,3 +89,44 @@ def test_importing_arena_and_recording_does_not_load_pygame() -> None:
     code = ("import sys, arena, arena.recording; from arena.recording import Recorder; "
             "assert 'pygame' not in sys.modules, 'pygame loaded'")
     subprocess.run([sys.executable, "-c", code], check=True)
+
+
+def _lit_rows(frame: np.ndarray, color: tuple[int, ...], x: float) -> list[int]:
+    """The image rows (y down) where ``color`` shows within 20 px of column ``x``."""
+    band = frame[:, int(x) - 20:int(x) + 20]
+    return sorted(set(np.nonzero((band == color).all(axis=2))[0].tolist()))
+
+
+@pytest.mark.parametrize("y", [582, 18])  # a tank touching the top wall, then the bottom wall
+def test_a_tank_at_a_wall_has_its_energy_bar_value_and_name_inside_the_image(y: float) -> None:
+    from arena.render import _BARS, TEXT_COLOR
+
+    snapshot = start_of([Painted, Plain], [(400, y, 0), (100, 300, 0)])
+    frame = Renderer(800, 600).draw(snapshot)
+    bar = _lit_rows(frame, _BARS[0], 400)  # the full-energy bar, green
+    assert len(bar) >= 4  # all of the 4-px bar is in the picture
+    text = _lit_rows(frame, TEXT_COLOR, 400)
+    clear_of_tank = [row for row in text if abs((600 - row) - y) > 20]
+    runs = 1 + sum(1 for a, b in zip(clear_of_tank, clear_of_tank[1:], strict=False) if b - a > 2)
+    assert runs == 2  # the energy value and the name: two lines of text, both drawn
+
+
+def test_a_hit_explosion_follows_its_victim() -> None:
+    from tests.render.helpers import Turret
+
+    snapshots, _ = play(make_battle([Turret, Spinner], seed=3, positions=[(400, 300, 0), (250, 300, 0)],
+                                    max_turns=400))
+    hits = [(s, b) for s in snapshots for b in s.bullets if b.state == "hit_victim"]
+    spots: dict[tuple[float, float], set] = {}  # per bullet (power, heading): where on its victim it is drawn
+    places: dict[tuple[float, float], list] = {}  # and where the victim was
+    for snapshot, bullet in hits:
+        victim = snapshot.robots[bullet.victim]
+        spots.setdefault((bullet.power, bullet.heading), set()).add(
+            (round(bullet.x - victim.x, 6), round(bullet.y - victim.y, 6)))
+        places.setdefault((bullet.power, bullet.heading), []).append((victim.x, victim.y))
+    assert spots and all(len(spot) == 1 for spot in spots.values())  # each explosion stays on one spot of it
+    assert max(math.dist(p[0], p[-1]) for p in places.values()) > 5  # while the victim drives on
+    snapshot, bullet = next((s, b) for s, b in hits if b.frame == 8)
+    empty = Renderer(800, 600).draw(TurnSnapshot(snapshot.round, snapshot.time, snapshot.robots, ()))
+    frame = Renderer(800, 600).draw(TurnSnapshot(snapshot.round, snapshot.time, snapshot.robots, (bullet,)))
+    assert pixel(frame, bullet.x, bullet.y, 600) != pixel(empty, bullet.x, bullet.y, 600)  # drawn there
