@@ -10,6 +10,8 @@ from typing import Annotated, Any
 
 import typer
 
+from tankarena.common import fail
+
 _STORED = "; with --resume: the stored value"
 
 
@@ -61,7 +63,6 @@ def tournament(
 ) -> None:
     """Run a tournament: every match's result appended to --out as it ends, then a summary and report."""
     from bots.sandbox import warn_if_partial
-    from tankarena.cli import fail
     from tournaments import RunOptions, run_tournament
     from tournaments.backends import BACKENDS
     from tournaments.progress import ProgressBar, ProgressLines
@@ -87,6 +88,8 @@ def tournament(
             fail("--resume needs the --out directory of the tournament to finish")
         out = Path("results") / f"{mode or 'round-robin'}-{time.strftime('%Y%m%d-%H%M%S')}"
     resuming = resume and (out / CONFIG_FILE).exists()
+    if resume and not resuming and not bots:
+        fail(f"--resume: {out} holds no tournament (no {CONFIG_FILE}); name the bots to start one there")
     try:  # the options first: a wrong one is refused before any bot is loaded
         options = RunOptions(backend=backend, workers=workers, memory_limit_mb=memory_limit or None,  # type: ignore[arg-type]
                              match_timeout=match_timeout or None, ray_address=ray_address, sandbox=sandbox)
@@ -119,7 +122,6 @@ def report(
     directory: Annotated[Path, typer.Argument(help="A tournament's results directory (its --out).")],
 ) -> None:
     """Rebuild a tournament's summary.json, summary.csv, report.md and heatmap from its match lines alone."""
-    from tankarena.cli import fail
     from tournaments import summarize
     from tournaments.report import write_reports
     from tournaments.store import ResultStore, StoreError
