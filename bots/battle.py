@@ -18,11 +18,12 @@ BotSpec = str | type[Robot] | Controller | SandboxedBot
 
 
 def make_controllers(bots: Sequence[BotSpec], seed: int | None = None, sandbox: bool = False,
-                     hang_timeout: float = 1.0) -> list[Controller]:
+                     hang_timeout: float = 1.0, hang_wall_timeout: float | None = None) -> list[Controller]:
     """One controller per bot; each bot's own random generator is derived from ``seed``.
 
     With ``sandbox``, bots named by a file or module spec run in a sandbox (``bots.sandbox``); built-in samples
-    and learned bots stay in this process. ``hang_timeout`` is the battle's, for the sandboxed bots.
+    and learned bots stay in this process. ``hang_timeout`` and ``hang_wall_timeout`` are the battle's, for the
+    sandboxed bots.
     """
     entropy = np.random.SeedSequence(seed).entropy
     controllers: list[Controller] = []
@@ -34,7 +35,7 @@ def make_controllers(bots: Sequence[BotSpec], seed: int | None = None, sandbox: 
                 spec = SandboxedBot(spec)
         if isinstance(spec, SandboxedBot):
             try:
-                controllers.append(spec.controller(entropy, hang_timeout))
+                controllers.append(spec.controller(entropy, hang_timeout, hang_wall_timeout))
             except BaseException:
                 _close(controllers)
                 raise
@@ -76,7 +77,7 @@ def create_battle(bots: Sequence[BotSpec], settings: BattleSettings | None = Non
     settings = settings or BattleSettings()
     if positions is not None:
         check_positions(positions, len(bots), settings.width, settings.height)
-    controllers = make_controllers(bots, seed, sandbox, settings.hang_timeout)
+    controllers = make_controllers(bots, seed, sandbox, settings.hang_timeout, settings.hang_wall_timeout)
     try:
         return Battle(settings, controllers, seed=seed, positions=positions, data_dir=data_dir,
                       obstacles=obstacles)

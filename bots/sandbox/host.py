@@ -22,7 +22,7 @@ from pathlib import Path
 from arena.battle import MAX_KEPT_HANDLER_ERRORS
 from arena.controller import Commands, RobotHung, RobotKind, RobotStatics
 from arena.events import Bullet, Event, RobotStatus
-from bots.loader import BotLoadError, split_code_spec
+from bots.loader import LOAD_TIME_LIMIT, BotLoadError, split_code_spec
 from bots.sandbox import protocol
 from bots.sandbox.confine import LINUX, Limits
 from bots.sandbox.zygote import ForkedProcess, fork_server
@@ -38,17 +38,13 @@ class SandboxSettings:
 
     limits: Limits = field(default_factory=Limits)
     """Memory, CPU, open files and file size of the bot's process."""
-    load_seconds: float = 10.0
-    """Seconds (CPU, or five times as much wall time) the bot's module body and class may take to load."""
-    wall_factor: float = 5.0
-    """A turn is stopped after ``hang_timeout`` CPU seconds, or this many times as much wall time (a bot that
-    sleeps uses no CPU)."""
+    load_seconds: float = LOAD_TIME_LIMIT
+    """Seconds of CPU (or three times as much wall time) the bot's module body and class may take to load, as for
+    a bot loaded in-process."""
 
     def __post_init__(self) -> None:
         if not (self.load_seconds > 0 and self.load_seconds < float("inf")):
             raise ValueError(f"the sandbox's load time must be a positive number of seconds, not {self.load_seconds}")
-        if not (self.wall_factor >= 1 and self.wall_factor < float("inf")):
-            raise ValueError(f"the sandbox's wall factor must be at least 1, not {self.wall_factor}")
 
 
 class SandboxedBot:
@@ -58,9 +54,10 @@ class SandboxedBot:
         self.spec = spec
         self.settings = settings or SandboxSettings()
 
-    def controller(self, entropy: int | None = None, hang_timeout: float = 1.0) -> SandboxController:
-        """A new controller with its own process, the bot loaded in it."""
-        return SandboxController(self.spec, entropy, hang_timeout, self.settings)
+    def controller(self, entropy: int | None = None, hang_timeout: float = 1.0,
+                   hang_wall_timeout: float | None = None) -> SandboxController:
+        """A new controller with its own process, the bot loaded in it; the limits are the battle's."""
+        return SandboxController(self.spec, entropy, hang_timeout, self.settings, hang_wall_timeout)
 
     def __repr__(self) -> str:
         return f"SandboxedBot({self.spec!r})"
@@ -78,18 +75,20 @@ class SandboxController:
 
     The child is started and the bot loaded in it at construction (a load error raises ``BotLoadError``). Each
     turn the engine's status and events go to the child and its command set comes back; a turn that takes
-    longer than the hang timeout in CPU time (or ``wall_factor`` times as much wall time) kills the process,
+    longer than the hang timeout in CPU time (or the wall-clock backstop, 10 x by default) kills the process,
     and the battle disables the bot. ``close()`` (called when the battle finishes) ends the process and copies
     the bot's data files back.
     """
 
-    def __init__(self, spec: str, entropy: int | None, hang_timeout: float, settings: SandboxSettings) -> None:
+    def __init__(self, spec: str, entropy: int | None, hang_timeout: float, settings: SandboxSettings,
+                 hang_wall_timeout: float | None = None) -> None:
         if not LINUX:
             raise BotLoadError(f"cannot sandbox {spec!r}: the sandbox needs Linux; play a bot you trust with "
                                "--no-sandbox")
         self.spec = spec
         self.settings = settings
         self.hang_timeout = hang_timeout
+        self.hang_wall_timeout = 10 * hang_timeout if hang_wall_timeout is None else hang_wall_timeout
         self.failure: str | None = None
         self.turn_cpu_time: float | None = None
         """CPU seconds the bot's process used in the last call (the skipped-turn rule counts these)."""
@@ -133,8 +132,8 @@ class SandboxController:
         hello = {"spec": _absolute(spec), "data_dir": str(self._private), "entropy": entropy,
                  "limits": dataclasses.asdict(settings.limits)}
         try:
-            self._send(pickle.dumps(hello), settings.load_seconds)
-            answer = self._receive(settings.load_seconds, "loading")
+            self._send(pickle.dumps(hello), settings.load_seconds, 3 * settings.load_seconds)
+            answer = self._receive(settings.load_seconds, 3 * settings.load_seconds, "loading")
         except RobotHung as exc:
             self.close()
             raise BotLoadError(f"cannot load bot {spec!r}: {exc}") from None
@@ -208,7 +207,7 @@ class SandboxController:
         if not self._pending:
             return
         try:
-            self._send(message, self.hang_timeout)
+            self._send(message, self.hang_timeout, self.hang_wall_timeout)
         except RobotHung as exc:
             self._gone = f"the bot's process was stopped: it {exc}"
             self._pending = False
@@ -227,7 +226,7 @@ class SandboxController:
         self._pending = False
         started = self._started
         try:
-            answer = self._receive(self.hang_timeout, "its turn", started)
+            answer = self._receive(self.hang_timeout, self.hang_wall_timeout, "its turn", started)
         except RobotHung as exc:
             self._gone = f"the bot's process was stopped: it {exc}"
             raise
@@ -291,9 +290,9 @@ class SandboxController:
                 self._sent.pop(bullet_id, None)
         return updates
 
-    def _send(self, payload: bytes, cpu_limit: float) -> None:
+    def _send(self, payload: bytes, cpu_limit: float, wall_limit: float) -> None:
         data = memoryview(protocol.frame(payload))
-        wall_deadline = time.monotonic() + cpu_limit * self.settings.wall_factor
+        wall_deadline = time.monotonic() + wall_limit
         started = self._cpu()
         while data:
             try:
@@ -303,11 +302,11 @@ class SandboxController:
             except BlockingIOError:
                 pass
             select.select([], [self._to_child], [], 0.05)
-            self._check_time(started, cpu_limit, wall_deadline, "its turn")
+            self._check_time(started, cpu_limit, wall_limit, wall_deadline, "its turn")
 
-    def _receive(self, cpu_limit: float, what: str, started: float | None = None) -> bytes:
+    def _receive(self, cpu_limit: float, wall_limit: float, what: str, started: float | None = None) -> bytes:
         """One whole answer, read without ever blocking past the turn's limits (a child may stall mid-answer)."""
-        wall_deadline = time.monotonic() + cpu_limit * self.settings.wall_factor
+        wall_deadline = time.monotonic() + wall_limit
         if started is None:
             started = self._cpu()
         wait_ms = max(1, min(50, int(cpu_limit * 250)))
@@ -331,15 +330,16 @@ class SandboxController:
                         if len(buffer) > 4 + size:
                             raise protocol.ProtocolError("more than one answer to one message")
                         return bytes(buffer[4:])
-            self._check_time(started, cpu_limit, wall_deadline, what)
+            self._check_time(started, cpu_limit, wall_limit, wall_deadline, what)
 
-    def _check_time(self, started: float, cpu_limit: float, wall_deadline: float, what: str) -> None:
+    def _check_time(self, started: float, cpu_limit: float, wall_limit: float, wall_deadline: float,
+                    what: str) -> None:
         if self._cpu() - started > cpu_limit:
             _kill(self._process)
             raise RobotHung(f"used more than {cpu_limit:g} s of CPU in {what}")
         if time.monotonic() > wall_deadline:
             _kill(self._process)
-            raise RobotHung(f"took more than {cpu_limit * self.settings.wall_factor:g} s in {what} "
+            raise RobotHung(f"took more than {wall_limit:g} s of wall-clock time in {what} "
                              f"(it was waiting, not computing)")
         if self._process.poll() is not None:
             raise EOFError("the process ended")

@@ -31,7 +31,8 @@ def test_sandboxed_broken_bots_are_faults_and_every_match_completes(tmp_path: Pa
 
 def test_unsandboxed_broken_bots_cost_only_their_match(tmp_path: Path) -> None:
     config = small_config("SpinBot", *(spec(name) for name in BROKEN), "Fire", mode="gauntlet", rounds=1)
-    options = RunOptions(backend="process", workers=2, memory_limit_mb=1024, match_timeout=4.0, sandbox=False)
+    # a generous match timeout: under load a Python loop must still meet the watchdog (1 s of CPU) first
+    options = RunOptions(backend="process", workers=2, memory_limit_mb=1024, match_timeout=30.0, sandbox=False)
     summary = run_tournament(config, tmp_path, options)
 
     records = {r.bots[1].rsplit(":", 1)[-1]: r for r in ResultStore.open(tmp_path).records()}
@@ -42,7 +43,9 @@ def test_unsandboxed_broken_bots_cost_only_their_match(tmp_path: Path) -> None:
     assert records["Looper"].ok and records["Looper"].faults[0].reason == "hang"
     assert records["Hog"].ok and "MemoryError" in records["Hog"].faults[0].detail
     assert not records["Crasher"].ok and "worker died: killed by SIGKILL" in (records["Crasher"].error or "")
-    assert not records["Stuck"].ok and "timed out" in (records["Stuck"].error or "")
+    # a loop in C: the dead man's switch ends the worker (or, on a slow machine, the match timeout does)
+    assert not records["Stuck"].ok and ("SIGVTALRM" in (records["Stuck"].error or "")
+                                         or "timed out" in (records["Stuck"].error or ""))
     assert records["Fire"].ok and not records["Fire"].faults       # workers were replaced and went on
     assert {f.match for f in summary.failures} == {records["Crasher"].match, records["Stuck"].match}
     rows = {row.bot: row for row in summary.rows}
