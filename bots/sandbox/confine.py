@@ -14,8 +14,8 @@ names of the layers in force, and :func:`support` says which this kernel offers 
   sockets made there; with ABI 4+ no TCP bind or connect; with ABI 6+ no signals to processes outside the
   sandbox.
 - **seccomp** (x86-64): no sockets, no new processes (``fork``, ``clone`` without ``CLONE_THREAD``,
-  ``execve``), no tracing, mounting, namespaces, kernel modules, BPF, io_uring, keyrings, and no signals but to
-  itself.
+  ``execve``), no tracing, mounting, namespaces, kernel modules, BPF, io_uring, keyrings, System V or POSIX IPC,
+  no changing another process's limits, priority or scheduling, and no signals but to itself.
 """
 
 from __future__ import annotations
@@ -113,7 +113,17 @@ _X86_64_DENIED = {
     "quotactl": 179, "mknod": 133, "mknodat": 259, "syslog": 103, "vhangup": 153, "fanotify_init": 300,
     "open_tree": 428, "move_mount": 429, "fsopen": 430, "fsconfig": 431, "fsmount": 432, "fspick": 433,
     "mount_setattr": 442,
+    # other processes' scheduling and memory (as the same user, these reach the engine and its other children)
+    "setpriority": 141, "sched_setparam": 142, "sched_setscheduler": 144, "sched_setaffinity": 203,
+    "sched_setattr": 314, "ioprio_set": 251, "migrate_pages": 256, "move_pages": 279, "get_robust_list": 274,
+    "process_madvise": 440, "process_mrelease": 448,
+    # System V and POSIX message queues, semaphores, shared memory: shared with every process of the same user
+    "shmget": 29, "shmat": 30, "shmctl": 31, "shmdt": 67, "semget": 64, "semop": 65, "semctl": 66,
+    "semtimedop": 220, "msgget": 68, "msgsnd": 69, "msgrcv": 70, "msgctl": 71, "mq_open": 240, "mq_unlink": 241,
+    "mq_timedsend": 242, "mq_timedreceive": 243, "mq_notify": 244, "mq_getsetattr": 245,
 }
+_X86_64_PRLIMIT = 302
+"""``prlimit64``: allowed on this process (pid 0 or its own) only; on another it could change the engine's limits."""
 _X86_64_CLONE, _X86_64_CLONE3 = 56, 435
 _X86_64_SIGNALS = {"kill": 62, "tkill": 200, "tgkill": 234, "rt_sigqueueinfo": 129, "rt_tgsigqueueinfo": 297}
 
@@ -310,20 +320,31 @@ def _seccomp_x86_64(own_pid: int) -> None:
     for number in sorted(_X86_64_DENIED.values()):
         program += [(_BPF_JEQ_K, 0, 1, number), (_BPF_RET_K, 0, 0, eperm)]
     program += [(_BPF_JEQ_K, 0, 1, _X86_64_CLONE3), (_BPF_RET_K, 0, 0, _RET_ERRNO | errno.ENOSYS)]
-    # clone: allowed only for a thread; the signal calls: only aimed at this process
+    # clone: allowed only for a thread; the signal calls and prlimit64: only aimed at this process
     signals = sorted(_X86_64_SIGNALS.values())
-    tail_start = len(program) + len(signals) + 2
-    program.append((_BPF_JEQ_K, tail_start - len(program) - 1, 0, _X86_64_CLONE))
-    signal_block = tail_start + 4
+    dispatch = len(program)
+    tail_start = dispatch + 2 + len(signals) + 1  # the clone, prlimit64 and signal checks, then "allow"
+    clone_block, prlimit_block = tail_start, tail_start + 4
+    signal_block = prlimit_block + 5
+    program.append((_BPF_JEQ_K, clone_block - dispatch - 1, 0, _X86_64_CLONE))
+    program.append((_BPF_JEQ_K, prlimit_block - dispatch - 2, 0, _X86_64_PRLIMIT))
     for number in signals:
         program.append((_BPF_JEQ_K, signal_block - len(program) - 1, 0, number))
     program.append((_BPF_RET_K, 0, 0, _RET_ALLOW))
-    assert len(program) == tail_start
+    assert len(program) == clone_block
     program += [
         (_BPF_LD_W_ABS, 0, 0, _OFFSET_ARG0),
         (_BPF_JSET_K, 0, 1, _CLONE_THREAD),
         (_BPF_RET_K, 0, 0, _RET_ALLOW),
         (_BPF_RET_K, 0, 0, eperm),
+    ]
+    assert len(program) == prlimit_block
+    program += [
+        (_BPF_LD_W_ABS, 0, 0, _OFFSET_ARG0),
+        (_BPF_JEQ_K, 2, 0, 0),
+        (_BPF_JEQ_K, 1, 0, own_pid),
+        (_BPF_RET_K, 0, 0, eperm),
+        (_BPF_RET_K, 0, 0, _RET_ALLOW),
     ]
     assert len(program) == signal_block
     program += [

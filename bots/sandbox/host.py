@@ -148,6 +148,10 @@ class SandboxController:
             self.close()
             raise BotLoadError(message)
         kind, self.name, self.layers = protocol.unpack_loaded(reader)
+        if not (self.name.isidentifier() and len(self.name) <= 100):  # it names files and rows of results
+            self.close()
+            raise BotLoadError(f"cannot load bot {spec!r}: its class name {self.name[:40]!r} is not a Python "
+                               "identifier")
         if not 0 <= kind < len(_KINDS):
             self.close()
             raise BotLoadError(f"cannot load bot {spec!r}: the sandbox answered an unknown robot kind")

@@ -52,6 +52,10 @@ MAX_ERRORS = 100
 _NO_ERRORS: tuple[int, list] = (0, [])
 
 
+_CONTROLS = {code: "?" for code in (*range(0x00, 0x09), *range(0x0B, 0x20), *range(0x7F, 0xA0))}
+"""Control characters (escape sequences among them) that a child's text must not carry to a terminal."""
+
+
 class ProtocolError(Exception):
     """The child sent something that is not a well-formed answer."""
 
@@ -195,7 +199,7 @@ class Reader:
         (size,) = _LENGTH.unpack(self.take(_LENGTH.size))
         if size > 4 * limit:
             raise ProtocolError(f"a {size}-byte text, over its limit")
-        return self.take(size).decode("utf-8", "replace")[:limit]
+        return self.take(size).decode("utf-8", "replace")[:limit].translate(_CONTROLS)
 
     def done(self) -> None:
         if self.pos != len(self.data):

@@ -94,12 +94,15 @@ class Escaper(AdvancedRobot):
         attempt(self, "id", lambda: subprocess.run(["id"], capture_output=True))
         attempt(self, "fork", lambda: os.fork() or os._exit(0))
         attempt(self, "kill", lambda: os.kill({os.getpid()}, 0))
+        import resource
+        attempt(self, "prlimit", lambda: resource.prlimit({os.getpid()}, resource.RLIMIT_CPU, (1, 1)))
+        attempt(self, "renice", lambda: os.setpriority(os.PRIO_PROCESS, {os.getpid()}, 19))
         attempt(self, "thread", lambda: threading.Thread(target=lambda: None).start())
 {LOOP}
 """)
     results, controllers = play([spec, "SittingDuck"])
     text = output_of(controllers[0])
-    for name in ("socket", "unix", "id", "fork", "kill"):
+    for name in ("socket", "unix", "id", "fork", "kill", "prlimit", "renice"):
         assert f"{name} denied" in text, text
     assert "thread ALLOWED" in text, "threads are allowed; the process dies with the battle"
 
@@ -291,3 +294,19 @@ def test_a_sandboxed_bot_whose_handlers_raise_goes_on_and_its_exceptions_are_cou
     sandboxed = create_battle([spec, "SittingDuck"], settings, seed=3, sandbox=True).run().to_dict()
     assert sandboxed == inside
     assert sandboxed["robots"][0]["handler_exceptions"] > 100 and sandboxed["faults"] == []
+
+
+def test_what_a_bot_sends_cannot_reach_outside_its_row(tmp_path: Path) -> None:
+    spec = tmp_path / "sly.py"
+    spec.write_text("from bots import AdvancedRobot\n"
+                    "class Sly(AdvancedRobot):\n"
+                    "    def run(self):\n"
+                    "        print('\\x1b[2J\\x1b]0;owned\\x07 cleared your screen')\n"
+                    "        raise RuntimeError('\\x1b[31mred\\x1b[0m')\n"
+                    "Sly.__name__ = '..'\n")
+    with pytest.raises(BotLoadError, match="not a Python identifier"):
+        create_battle([str(spec), "Walls"], sandbox=True)
+    spec.write_text(spec.read_text().replace("Sly.__name__ = '..'\n", ""))
+    results, controllers = play([str(spec), "Walls"])
+    assert "\x1b" not in output_of(controllers[0]) and "cleared your screen" in output_of(controllers[0])
+    assert "\x1b" not in results.faults[0].detail and "red" in results.faults[0].detail
