@@ -310,3 +310,22 @@ def test_what_a_bot_sends_cannot_reach_outside_its_row(tmp_path: Path) -> None:
     results, controllers = play([str(spec), "Walls"])
     assert "\x1b" not in output_of(controllers[0]) and "cleared your screen" in output_of(controllers[0])
     assert "\x1b" not in results.faults[0].detail and "red" in results.faults[0].detail
+
+
+def test_a_sandboxed_opponent_plays_in_an_environment_and_ends_with_it() -> None:
+    import arena
+
+    walls = str(Path(__file__).resolve().parents[2] / "bots" / "samples" / "walls.py")
+    env = arena.parallel_env(opponents=[SandboxedBot(walls)])
+    processes = []
+    for episode in range(2):
+        env.reset(seed=episode)
+        processes += [r.controller._process for r in env.unwrapped.core.battle.robots
+                      if hasattr(r.controller, "_process")]
+        for _ in range(50):
+            if not env.agents:
+                break
+            env.step({agent: env.action_space(agent).sample() for agent in env.agents})
+    env.close()
+    assert len(processes) == 2, "each episode played Walls in a sandbox of its own"
+    assert all(process.poll() is not None for process in processes), "no bot process outlives its episode"
