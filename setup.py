@@ -32,11 +32,11 @@ COMPILED = {
     "arena/battle.py": {},
     "bots/robot.py": {"annotation_typing": False},
     # the RL environments' per-step code: compiled as it is (it takes whatever actions agents send)
-    "arena/envs/core.py": {"annotation_typing": False},
-    "arena/envs/observation.py": {"annotation_typing": False},
-    "arena/envs/pettingzoo_env.py": {"annotation_typing": False},
+    "envs/core.py": {"annotation_typing": False},
+    "envs/observation.py": {"annotation_typing": False},
+    "envs/pettingzoo_env.py": {"annotation_typing": False},
     # the study's robot, every turn of every training round: the macro actions, the gun and the pilot
-    "arena/envs/macro.py": {"annotation_typing": False},
+    "envs/macro.py": {"annotation_typing": False},
     "brains/pilot.py": {"annotation_typing": False},
 }
 DIRECTIVES = {"language_level": 3, "binding": True, "embedsignature": True}

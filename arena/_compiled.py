@@ -91,7 +91,11 @@ def use_fresh_sources(package: str, directory: str) -> None:
         sys.meta_path.insert(0, _FINDER)
 
 
+_PACKAGES = ("arena", "bots", "envs", "brains")
+"""The packages with modules in setup.py's ``COMPILED``."""
+
+
 def compiled_modules() -> list[str]:
     """The names of the loaded tankarena modules that run compiled."""
     return sorted(name for name, module in sys.modules.items()
-                  if name.split(".")[0] in ("arena", "bots") and _is_extension(getattr(module, "__spec__", None)))
+                  if name.split(".")[0] in _PACKAGES and _is_extension(getattr(module, "__spec__", None)))

@@ -18,9 +18,9 @@ from collections.abc import Callable
 import numpy as np
 
 from arena import BattleSettings
-from arena.envs import env as aec_env
-from arena.envs import parallel_env
 from bots import create_battle
+from envs import env as aec_env
+from envs import parallel_env
 
 SETTINGS = BattleSettings(num_rounds=1000, turn_time_limit=None)
 

@@ -20,7 +20,7 @@ from collections.abc import Callable
 import greenlet
 import gymnasium
 
-import arena.envs  # noqa: F401 - registers tankarena/Duel-v0
+import envs  # noqa: F401 - registers tankarena/Duel-v0
 from arena import BattleSettings
 from bots import create_battle
 

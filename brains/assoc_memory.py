@@ -19,9 +19,9 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from arena.envs.tasks import GoalSeekingEnv, Motion
 from arena.sensors import SonarGroups
 from brains.fuzzy_art import FuzzyART, FuzzyArtSettings
+from envs.tasks import GoalSeekingEnv, Motion
 
 
 @dataclass(frozen=True, slots=True)
@@ -92,7 +92,7 @@ class AssociativeMemory:
 
 
 class ReactiveNavigator:
-    """The whole ``001`` system, driving a :class:`arena.envs.tasks.GoalSeekingEnv` one decision at a time.
+    """The whole ``001`` system, driving a :class:`envs.tasks.GoalSeekingEnv` one decision at a time.
 
     The environment's first actions are the steering commands the associator chooses from; two more on-the-spot
     turns (left, right) are the emergency stop's (:func:`navigator_actions` makes such a set).

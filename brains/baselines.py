@@ -16,10 +16,10 @@ from pathlib import Path
 
 import numpy as np
 
-from arena.envs.macro import Action
 from brains.base import Transition
 from brains.lut import LookupTableBrain
 from brains.pilot import STUDY_LAYOUT
+from envs.macro import Action
 
 FIXED = tuple(action.name.lower() for action in Action)
 """The four fixed-action baselines, in action order."""

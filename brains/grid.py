@@ -2,7 +2,7 @@
 
 Each input gets its own bin edges; a state is the tuple of bins, numbered in C order. The ``002`` paper's hand
 made wall-following states (320 and 4096 of them) are grids over sector minima: see
-:mod:`arena.envs.tasks` for the sectors and :data:`STUDY_320` / :data:`STUDY_4096` for the bins.
+:mod:`envs.tasks` for the sectors and :data:`STUDY_320` / :data:`STUDY_4096` for the bins.
 """
 
 from __future__ import annotations

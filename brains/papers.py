@@ -19,17 +19,6 @@ from typing import Any
 
 import numpy as np
 
-from arena.envs.tasks import (
-    TANK_LENGTH,
-    DoorTraversal,
-    DoorTraversalEnv,
-    GoalSeeking,
-    GoalSeekingEnv,
-    TankTaskEnv,
-    WallFollowing,
-    WallFollowingEnv,
-    paper_actions,
-)
 from arena.sensors import sector_minima
 from brains.assoc_memory import ReactiveNavigator, navigator_actions, run_trials
 from brains.fuzzy_art import FuzzyArtSettings
@@ -48,6 +37,17 @@ from brains.robot import (
     train,
 )
 from brains.tabular import ALGORITHM_NAMES, EpsilonSchedule, TabularLearner, TraceSettings
+from envs.tasks import (
+    TANK_LENGTH,
+    DoorTraversal,
+    DoorTraversalEnv,
+    GoalSeeking,
+    GoalSeekingEnv,
+    TankTaskEnv,
+    WallFollowing,
+    WallFollowingEnv,
+    paper_actions,
+)
 
 PAPER_000 = TraceSettings("naive", learning_rate=0.288282, discount=0.9, trace_decay=0.869965)
 """The ``000`` paper's learning parameters (beta = 0.288282, gamma = 0.9, lambda = 0.869965)."""

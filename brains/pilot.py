@@ -1,7 +1,7 @@
 """The study's robot: a pilot that flies any :class:`~brains.base.Brain`, and adapters to enter it in battles.
 
 Each decision the pilot observes the raw state, asks the brain for one of the four macro actions and holds it
-for ``turns_per_action`` turns; meanwhile the radar lock and the gun rule of ``arena.envs.macro`` (the same
+for ``turns_per_action`` turns; meanwhile the radar lock and the gun rule of ``envs.macro`` (the same
 functions the discrete environments use) keep the radar on the enemy and aim and fire. The rewards collected
 while an action is held (the study's event rewards, plus a terminal reward) make one
 :class:`~brains.base.Transition`, which a learning pilot hands to ``brain.learn``.
@@ -24,17 +24,17 @@ from typing import ClassVar
 import numpy as np
 
 from arena.controller import Colors, Commands, RobotKind, RobotStatics
-from arena.envs import macro
-from arena.envs.rewards import STUDY_REWARD, RewardWeights, event_reward
 from arena.events import DeathEvent, Event, RobotStatus, ScannedRobotEvent, WinEvent
 from bots.robot import AdvancedRobot
 from brains.base import Brain, Feature, StateLayout, Transition
+from envs import macro
+from envs.rewards import STUDY_REWARD, RewardWeights, event_reward
 
 STUDY_LAYOUT = StateLayout(tuple(
     Feature(name, low, high, levels)
     for name, (low, high), levels in zip(("x", "y", "distance", "bearing"), macro.STUDY_RANGES,
                                          macro.STUDY_LEVELS, strict=True)))
-"""The study's state layout (``arena.envs.macro``): x 8, y 6, distance 4, absolute bearing 4 = 768 states."""
+"""The study's state layout (``envs.macro``): x 8, y 6, distance 4, absolute bearing 4 = 768 states."""
 
 PILOT_REWARD = replace(STUDY_REWARD, win=10.0, death=-10.0)
 """The study's event rewards (+3 bullet hits the enemy, -3 hit by a bullet, -2 hit by a robot, -2 hits a wall)

@@ -19,11 +19,11 @@ from typing import Any, Protocol
 
 import numpy as np
 
-from arena.envs.tasks import TANK_LENGTH, TankTaskEnv, WallFollowingEnv
 from arena.sensors import sector_minima
 from brains.fuzzy_art import FuzzyART, FuzzyArtSettings
 from brains.grid import GridStates
 from brains.tabular import EpsilonSchedule, TabularLearner
+from envs.tasks import TANK_LENGTH, TankTaskEnv, WallFollowingEnv
 
 
 def inverted(readings: np.ndarray, scale: float = TANK_LENGTH / 2) -> np.ndarray:

@@ -34,10 +34,10 @@ from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wai
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
-from arena.envs import macro
 from brains.base import Brain
 from brains.baselines import BASELINES, RandomBrain, baseline_brain
 from brains.pilot import PilotSettings
+from envs import macro
 
 VALIDATION_SEED = 7_000_001
 """Seed of the checkpoint (validation) battles."""
@@ -66,7 +66,7 @@ class StudyConfig:
     general_rounds: int = 200
     """Greedy test rounds per learner (and baseline) against every sample bot."""
     gun: str = "head-on"
-    """The study robot's aim (``arena.envs.macro.AIMS``)."""
+    """The study robot's aim (``envs.macro.AIMS``)."""
     fixed_power: float | None = None
     """A fixed bullet power, or None: 3 up to 300 px, else 2."""
     rewards: str = "winning"

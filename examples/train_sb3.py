@@ -18,7 +18,7 @@ import gymnasium
 import torch
 from stable_baselines3 import PPO
 
-import arena.envs  # noqa: F401 - registers tankarena/Duel-v0
+import envs  # noqa: F401 - registers tankarena/Duel-v0
 
 OPPONENT = "SittingDuck"
 TURNS_PER_ACTION = 4

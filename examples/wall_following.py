@@ -12,11 +12,11 @@ from pathlib import Path
 
 import numpy as np
 
-from arena.envs.tasks import WallFollowing, WallFollowingEnv
 from brains.grid import STUDY_320
 from brains.papers import EXPLORATION, SARSA_002, clock
 from brains.robot import Agent, GridBuilder, LearnedCriterion, WallInputs, train
 from brains.tabular import TabularLearner
+from envs.tasks import WallFollowing, WallFollowingEnv
 
 
 def main() -> None:

@@ -130,8 +130,8 @@ def _pilot(turns_per_action: int, rewards: str, win_reward: float | None, death_
            power: float | None):  # noqa: ANN202 - lazy import
     from dataclasses import replace
 
-    from arena.envs.macro import FireRule
     from brains.pilot import PilotSettings
+    from envs.macro import FireRule
 
     try:
         pilot = PilotSettings.preset(rewards, turns_per_action=turns_per_action,
@@ -296,7 +296,7 @@ def train_nn(
         if gun is not None:
             from dataclasses import replace
 
-            from arena.envs.macro import FireRule
+            from envs.macro import FireRule
 
             pilot = replace(pilot, fire=FireRule(aim=gun, fixed_power=power))
         elif power is not None:
@@ -352,11 +352,11 @@ def compare(
 
     from rich.text import Text
 
-    from arena.envs.macro import FireRule
     from brains.base import BrainFileError
     from brains.baselines import BASELINES, baseline_brain
     from brains.specs import load_brain, spec_name, trained_pilot
     from brains.train import evaluate
+    from envs.macro import FireRule
     from tournaments.stats import wilson_interval
 
     if rounds < 1:

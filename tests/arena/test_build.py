@@ -33,7 +33,7 @@ print(json.dumps({"compiled": c.compiled_modules(), "results": results.to_dict()
 # a short rollout of the parallel environment with random actions: every observation and reward, digested
 _ROLLOUT = """
 import hashlib, json, numpy as np, arena._compiled as c
-from arena.envs import parallel_env
+from envs import parallel_env
 env = parallel_env(opponents=["SpinBot"], max_cycles=300)
 rng = np.random.default_rng(3)
 digest = hashlib.sha256()
@@ -67,7 +67,7 @@ def test_the_compiled_engine_plays_the_same_battle_as_the_sources_turn_for_turn(
 def test_the_compiled_environment_gives_the_same_observations_and_rewards_as_the_sources():
     compiled = json.loads(_run(_ROLLOUT, TANKARENA_PURE_PYTHON="0").stdout)
     source = json.loads(_run(_ROLLOUT, TANKARENA_PURE_PYTHON="1").stdout)
-    assert "arena.envs.core" in compiled["compiled"] and source["compiled"] == []
+    assert "envs.core" in compiled["compiled"] and source["compiled"] == []
     assert compiled["steps"] == source["steps"]
 
 
@@ -106,12 +106,13 @@ def test_every_module_that_was_built_is_the_one_that_runs():
     import importlib.machinery
 
     import arena
-    import arena.envs  # noqa: F401 - loads the environments' modules
     import bots  # noqa: F401 - loads bots.robot
+    import brains.pilot  # noqa: F401
+    import envs  # noqa: F401 - loads the environments' modules
 
     suffixes = tuple(importlib.machinery.EXTENSION_SUFFIXES)
     built = sorted(".".join(path.relative_to(ROOT).with_name(path.name.split(".")[0]).parts)
-                   for package in (ROOT / "arena", ROOT / "bots") for path in package.rglob("*")
+                   for package in ("arena", "bots", "envs", "brains") for path in (ROOT / package).rglob("*")
                    if path.name.endswith(suffixes))
     stale = [name for name in built if name not in arena.compiled_modules()]
     assert not stale, f"{stale} were compiled from older sources: rebuild with `pip install -e .`"

@@ -1,7 +1,7 @@
 """The gun is a setting: head-on, linear and circular aiming, fixed or by-distance power, and the baselines.
 
 The hit-rate tests play scripted battles in the real engine: a shooter that never moves (radar lock, tracking and
-aiming from ``arena.envs.macro``, power 3 whenever the gun is cool and on target) against a target that drives a
+aiming from ``envs.macro``, power 3 whenever the gun is cool and on target) against a target that drives a
 long straight line back and forth, or a circle. Every start is fixed, so every number is deterministic.
 """
 
@@ -14,7 +14,6 @@ import numpy as np
 import pytest
 
 from arena import Battle, BattleSettings, Commands, InitialPosition, RobotKind, RobotStatics, rules
-from arena.envs import macro
 from arena.events import (
     BulletHitBulletEvent,
     BulletHitEvent,
@@ -30,6 +29,7 @@ from brains.lut import LookupTableBrain
 from brains.pilot import STUDY_LAYOUT, PilotSettings
 from brains.specs import trained_pilot
 from brains.train import TrainSettings, evaluate, train_lut
+from envs import macro
 
 # --- head-on aims where the target was seen ----------------------------------------------------------------------
 

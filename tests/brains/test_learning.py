@@ -84,9 +84,9 @@ train_lut(TrainSettings(opponent="SittingDuck", rounds=2, seed=1, max_turns_per_
                         pilot=PilotSettings(turns_per_action=5)), r"{tmp_path / 't.npz'}")
 bot = load_brain_bot(r"lut:{tmp_path / 't.npz'}")
 print(create_battle([bot, "SittingDuck"], BattleSettings(num_rounds=1, turn_time_limit=None), seed=2).run().table())
-import arena.envs
+import envs
 try:
-    arena.envs.parallel_env
+    envs.parallel_env
 except ModuleNotFoundError as exc:
     print(exc)
 """

@@ -7,10 +7,10 @@ import math
 import numpy as np
 import pytest
 
-from arena.envs import macro
 from brains.base import BrainFileError, Feature, StateLayout, Transition
 from brains.lut import LookupTableBrain, TabularSettings
 from brains.pilot import STUDY_LAYOUT
+from envs import macro
 
 
 def test_study_layout_matches_the_environments_quantisation() -> None:

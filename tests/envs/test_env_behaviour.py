@@ -11,8 +11,8 @@ import numpy as np
 import pytest
 
 from arena import BattleSettings, rules
-from arena.envs import ArenaParallelEnv, DuelEnv, RewardWeights, env, parallel_env
-from arena.envs.observation import OPPONENT_FEATURES, OWN_FEATURES, observation_bounds
+from envs import ArenaParallelEnv, DuelEnv, RewardWeights, env, parallel_env
+from envs.observation import OPPONENT_FEATURES, OWN_FEATURES, observation_bounds
 
 NO_LIMIT = BattleSettings(num_rounds=10, turn_time_limit=None)
 
@@ -203,7 +203,6 @@ def test_obstacles_stop_the_tank_like_a_wall() -> None:
     assert -2.0 in rewards and par.core.battle.snapshot().robots[0].x < 300 - rules.ROBOT_HALF_SIZE + 1
 
 
-def test_importing_arena_loads_no_rl_library_and_envs_no_bots() -> None:
-    code = ("import sys, arena; assert not {'pettingzoo', 'gymnasium', 'torch', 'pygame'} & set(sys.modules);"
-            "import arena.envs; assert 'bots' not in sys.modules, 'arena.envs imported bots'")
+def test_importing_envs_loads_no_bots_until_a_battle_is_built() -> None:
+    code = "import sys, envs; assert 'bots' not in sys.modules, 'envs imported bots'"
     subprocess.run([sys.executable, "-c", code], check=True)

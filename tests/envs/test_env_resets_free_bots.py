@@ -7,8 +7,8 @@ import gc
 import greenlet
 import gymnasium
 
-import arena.envs  # noqa: F401 - registers tankarena/Duel-v0
-from arena.envs import ArenaParallelEnv
+import envs  # noqa: F401 - registers tankarena/Duel-v0
+from envs import ArenaParallelEnv
 
 
 def live_greenlets() -> int:

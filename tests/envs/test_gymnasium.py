@@ -8,7 +8,7 @@ import pytest
 from gymnasium.utils.env_checker import check_env
 from stable_baselines3.common.env_checker import check_env as sb3_check_env
 
-from arena.envs import ENV_ID, DuelEnv
+from envs import ENV_ID, DuelEnv
 
 MODES = [("continuous", "vector"), ("discrete", "vector"), ("discrete", "study")]
 

@@ -6,8 +6,8 @@ import math
 
 import pytest
 
-from arena.envs import macro
-from arena.envs.macro import Action, EnemyTrack
+from envs import macro
+from envs.macro import Action, EnemyTrack
 
 NORTH_ENEMY = (400.0, 500.0)  # seen from (400, 300): straight north, 200 px
 

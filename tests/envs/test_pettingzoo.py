@@ -15,7 +15,7 @@ from pettingzoo.test import (
 )
 
 import arena
-from arena.envs import env, parallel_env
+from envs import env, parallel_env
 
 MODES = ["continuous", "discrete"]
 

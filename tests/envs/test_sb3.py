@@ -9,7 +9,7 @@ import torch
 from stable_baselines3 import PPO
 from stable_baselines3.common.monitor import Monitor
 
-from arena.envs import DuelEnv
+from envs import DuelEnv
 
 
 @pytest.fixture

@@ -9,10 +9,10 @@ import numpy as np
 import pytest
 
 from arena import Battle, BattleSettings
-from arena.envs.tasks import ParkedController
 from arena.geometry import OBSTACLE_CATEGORY, WALL_CATEGORY, ArenaSpace
 from arena.maps import BUILTIN_MAPS, Map, MapError, builtin_map, load_map, resolve_map
 from arena.sensors import Laser, LaserSettings, SonarGroups, sector_minima, wall_angle
+from envs.tasks import ParkedController
 
 SQUARE = [(300.0, 250.0), (400.0, 250.0), (400.0, 350.0), (300.0, 350.0)]
 

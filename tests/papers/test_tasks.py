@@ -9,7 +9,6 @@ import numpy as np
 import pytest
 from typer.testing import CliRunner
 
-from arena.envs.tasks import DoorTraversalEnv, GoalSeeking, GoalSeekingEnv, WallFollowing, WallFollowingEnv
 from arena.sensors import LaserSettings
 from brains.assoc_memory import ReactiveNavigator, experience, navigator_actions, run_trials
 from brains.fuzzy_art import FuzzyArtSettings
@@ -17,6 +16,7 @@ from brains.grid import STUDY_320
 from brains.papers import Condition, Experiment, run, write_outputs
 from brains.robot import Agent, ArtStates, BeamInputs, GridBuilder, LearnedCriterion, WallInputs, train
 from brains.tabular import EpsilonSchedule, TabularLearner, TraceSettings
+from envs.tasks import DoorTraversalEnv, GoalSeeking, GoalSeekingEnv, WallFollowing, WallFollowingEnv
 from tankarena.cli import app
 
 STRAIGHT = 3  # paper_actions(): turn -180, -90, -45, 0, ...

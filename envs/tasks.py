@@ -648,9 +648,9 @@ class GoalSeekingEnv(TankTaskEnv):
         return info
 
 
-TASK_ENVS = {"tankarena/WallFollowing-v0": "arena.envs.tasks:WallFollowingEnv",
-             "tankarena/DoorTraversal-v0": "arena.envs.tasks:DoorTraversalEnv",
-             "tankarena/GoalSeeking-v0": "arena.envs.tasks:GoalSeekingEnv"}
+TASK_ENVS = {"tankarena/WallFollowing-v0": "envs.tasks:WallFollowingEnv",
+             "tankarena/DoorTraversal-v0": "envs.tasks:DoorTraversalEnv",
+             "tankarena/GoalSeeking-v0": "envs.tasks:GoalSeekingEnv"}
 """The Gymnasium ids of the tasks and their classes."""
 
 

@@ -10,9 +10,9 @@ import numpy as np
 from pettingzoo import AECEnv, ParallelEnv
 from pettingzoo.utils import wrappers
 
-from arena.envs import macro
-from arena.envs.core import CONTINUOUS_ACTIONS, ArenaConfig, ArenaCore
-from arena.envs.observation import observation_bounds
+from envs import macro
+from envs.core import CONTINUOUS_ACTIONS, ArenaConfig, ArenaCore
+from envs.observation import observation_bounds
 
 RENDER_FPS = 30
 """Frames per second of the ``"human"`` render mode."""
@@ -94,7 +94,7 @@ class ArenaParallelEnv(ArenaRendering, ParallelEnv):
     | 3     | radar_turn | radar turn x 45 deg/turn                                                     |
     | 4     | fire       | <= 0: hold fire; > 0: fire power 0.1 + 2.9 x fire as soon as the gun is cool |
 
-    ``action_mode="discrete"``: ``Discrete(4)``, the seed study's macro actions (``arena.envs.macro``): 0
+    ``action_mode="discrete"``: ``Discrete(4)``, the seed study's macro actions (``envs.macro``): 0
     circle the nearest known opponent clockwise, 1 anticlockwise, 2 drive towards it, 3 away, at full speed.
     Radar and gun are automatic: the radar locks on the opponent (and spins while none is in sight), the gun
     aims head-on (``FireRule(aim="linear")`` or ``"circular"`` to lead) and fires power 3 within 300 px, else 2,
@@ -133,7 +133,7 @@ class ArenaParallelEnv(ArenaRendering, ParallelEnv):
     ``reward="score"`` (default): the change in the tank's Robocode round score (bullet damage, 50 per
     opponent death survived, the last survivor's bonus, kill and ram bonuses). ``reward="events"``: the seed
     study's event rewards, bullet hits an enemy +3, hit by a bullet -3, collision with a robot -2, hitting a
-    wall -2. Or any ``arena.envs.RewardWeights`` (score and events weighted, win and death too).
+    wall -2. Or any ``envs.RewardWeights`` (score and events weighted, win and death too).
 
     ## Starting state
     Robocode's: random positions and headings (or ``positions``), energy 100, gun heat 3.
@@ -148,7 +148,7 @@ class ArenaParallelEnv(ArenaRendering, ParallelEnv):
     ``parallel_env(n_agents=1, opponents=None, action_mode="continuous", observation="vector",
     turns_per_action=1, max_cycles=3000, reward="score", settings=BattleSettings(turn_time_limit=None),
     positions=None, fire_rule=FireRule(), obstacles=(), render_mode=None)``: see
-    :class:`arena.envs.ArenaConfig`. With no arguments, one agent plays SpinBot (``opponents=None``: SpinBot for
+    :class:`envs.ArenaConfig`. With no arguments, one agent plays SpinBot (``opponents=None``: SpinBot for
     one agent, no bots when agents fight each other).
     ``render_mode``: None, ``"rgb_array"`` (``render()`` returns the battle as an RGB array) or ``"human"`` (a
     window, drawn after every step).
@@ -297,7 +297,7 @@ class ArenaAECEnv(ArenaRendering, AECEnv):
 
 
 def raw_env(render_mode: str | None = None, **kwargs: Any) -> ArenaAECEnv:
-    """The AEC environment without wrappers (keyword arguments: :class:`arena.envs.ArenaConfig`)."""
+    """The AEC environment without wrappers (keyword arguments: :class:`envs.ArenaConfig`)."""
     return ArenaAECEnv(render_mode=render_mode, **kwargs)
 
 
@@ -307,5 +307,5 @@ def env(render_mode: str | None = None, **kwargs: Any) -> AECEnv:
 
 
 def parallel_env(render_mode: str | None = None, **kwargs: Any) -> ArenaParallelEnv:
-    """The parallel environment (keyword arguments: :class:`arena.envs.ArenaConfig`)."""
+    """The parallel environment (keyword arguments: :class:`envs.ArenaConfig`)."""
     return ArenaParallelEnv(render_mode=render_mode, **kwargs)

@@ -15,8 +15,8 @@ from math import atan2, cos, hypot, sin
 import numpy as np
 
 from arena import rules
-from arena.envs.macro import EnemyTrack, track_enemy
 from arena.events import Event, RobotDeathEvent, RobotStatus, ScannedRobotEvent
+from envs.macro import EnemyTrack, track_enemy
 
 _MAX_VELOCITY = rules.MAX_VELOCITY
 _INITIAL_GUN_HEAT = rules.INITIAL_GUN_HEAT

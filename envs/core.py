@@ -20,10 +20,10 @@ import numpy as np
 from arena import rules
 from arena.battle import Battle, BattleSettings, InitialPosition
 from arena.controller import Commands, RobotKind, RobotStatics
-from arena.envs import macro
-from arena.envs.observation import RadarMemory, observation_vector
-from arena.envs.rewards import RewardWeights, event_reward, reward_weights
 from arena.events import DeathEvent, Event, RobotStatus, RoundEndedEvent, WinEvent
+from envs import macro
+from envs.observation import RadarMemory, observation_vector
+from envs.rewards import RewardWeights, event_reward, reward_weights
 
 if TYPE_CHECKING:
     from bots.battle import BotSpec

@@ -7,8 +7,8 @@ from typing import TYPE_CHECKING, Any
 
 import gymnasium
 
-from arena.envs.core import ArenaConfig, ArenaCore
-from arena.envs.pettingzoo_env import RENDER_FPS, ArenaRendering, action_space, observation_space
+from envs.core import ArenaConfig, ArenaCore
+from envs.pettingzoo_env import RENDER_FPS, ArenaRendering, action_space, observation_space
 
 if TYPE_CHECKING:
     from bots.battle import BotSpec
@@ -25,17 +25,17 @@ class DuelEnv(ArenaRendering, gymnasium.Env):
     ``gymnasium.make("tankarena/Duel-v0", opponent="SpinBot")``, or ``DuelEnv(opponent=...)`` directly.
 
     ## Description
-    The single-agent view of :class:`arena.envs.ArenaParallelEnv`: the learner is ``agent_0``, the opponents
+    The single-agent view of :class:`envs.ArenaParallelEnv`: the learner is ``agent_0``, the opponents
     are bots. One step holds the action for ``turns_per_action`` turns of Robocode 1.9.3.9 rules.
 
     ## Action space, observation space, rewards
-    Those of :class:`arena.envs.ArenaParallelEnv`, whose docstring has the tables:
+    Those of :class:`envs.ArenaParallelEnv`, whose docstring has the tables:
     ``action_mode="continuous"`` is ``Box(-1, 1, (5,))`` (velocity, body turn, gun turn, radar turn, fire
     power); ``"discrete"`` is the seed study's ``Discrete(4)`` macro actions with radar lock and gun rule.
     ``observation="vector"`` is a ``Box(float32)`` of 11 + 9 x opponents scaled entries; ``"study"`` the
     ``Discrete(768)`` quantised state.
     ``reward="score"`` (the default) is the change in Robocode score, ``"events"`` the seed study's
-    +3/-3/-2/-2 event rewards; or pass an ``arena.envs.RewardWeights``.
+    +3/-3/-2/-2 event rewards; or pass an ``envs.RewardWeights``.
 
     ## Starting state
     Robocode's: random positions and headings (or ``positions``, the learner first), energy 100, gun heat 3.
@@ -48,7 +48,7 @@ class DuelEnv(ArenaRendering, gymnasium.Env):
     ## Arguments
     ``opponent``: a bot name (``"SittingDuck"``, ``"path/to/bot.py:Class"``), class or controller, or a list
     of them; ``render_mode``: None, ``"rgb_array"`` or ``"human"``; the other keywords are those of
-    :class:`arena.envs.ArenaConfig` (``action_mode``, ``observation``, ``turns_per_action``, ``reward``,
+    :class:`envs.ArenaConfig` (``action_mode``, ``observation``, ``turns_per_action``, ``reward``,
     ``settings``, ``positions``, ``fire_rule``, ``obstacles``).
 
     ## Version history
@@ -93,7 +93,7 @@ class DuelEnv(ArenaRendering, gymnasium.Env):
 
 
 def register() -> None:
-    """Register ``tankarena/Duel-v0`` with Gymnasium (done when ``arena.envs`` is imported)."""
+    """Register ``tankarena/Duel-v0`` with Gymnasium (done when ``envs`` is imported)."""
     if ENV_ID not in gymnasium.registry:
-        gymnasium.register(ENV_ID, entry_point="arena.envs.gym_env:DuelEnv",
+        gymnasium.register(ENV_ID, entry_point="envs.gym_env:DuelEnv",
                            max_episode_steps=MAX_EPISODE_STEPS)

@@ -1,13 +1,17 @@
 """Reinforcement-learning environments on the arena: PettingZoo (AEC and parallel) and Gymnasium.
 
->>> from arena.envs import parallel_env
+A layer of its own between the bots and the learners (``arena`` <- ``bots`` <- ``envs`` <- ``brains``): the
+environments put learner tanks into battles against the sample bots, and the learners in ``brains/`` share their
+macro actions. ``arena.env``, ``arena.raw_env`` and ``arena.parallel_env`` are these same functions.
+
+>>> from envs import parallel_env
 >>> env = parallel_env(n_agents=2, opponents=["SpinBot"], action_mode="discrete")     # doctest: +SKIP
->>> import gymnasium, arena.envs
+>>> import gymnasium, envs
 >>> env = gymnasium.make("tankarena/Duel-v0", opponent="SpinBot")                  # doctest: +SKIP
 
 Importing this package registers ``tankarena/Duel-v0`` with Gymnasium when Gymnasium is installed (the ``rl``
 extra). The environments themselves, and PettingZoo, load on first use, so that the macro-action policy of
-:mod:`arena.envs.macro` (pure functions, shared with the learners in ``brains/``) needs neither library.
+:mod:`envs.macro` (pure functions, shared with the learners in ``brains/``) needs neither library.
 """
 
 import importlib
@@ -18,8 +22,8 @@ from arena import _compiled
 
 _compiled.use_fresh_sources(__name__, __path__[0])
 
-from arena.envs.macro import Action, FireRule
-from arena.envs.rewards import SCORE_REWARD, STUDY_REWARD, RewardWeights
+from envs.macro import Action, FireRule
+from envs.rewards import SCORE_REWARD, STUDY_REWARD, RewardWeights
 
 _LAZY = {
     "ArenaConfig": "core", "ArenaCore": "core", "LearnerController": "core",
@@ -34,9 +38,9 @@ def __getattr__(name: str) -> Any:
     """The environments and their configuration, imported on first use."""
     module = _LAZY.get(name)
     if module is None:
-        raise AttributeError(f"module 'arena.envs' has no attribute {name!r}")
+        raise AttributeError(f"module 'envs' has no attribute {name!r}")
     try:
-        value = getattr(importlib.import_module(f"arena.envs.{module}"), name)
+        value = getattr(importlib.import_module(f"envs.{module}"), name)
     except ModuleNotFoundError as exc:
         if exc.name in ("gymnasium", "pettingzoo"):
             raise ModuleNotFoundError(f"the environments need {exc.name}: pip install 'tankarena[rl]'",
@@ -47,7 +51,7 @@ def __getattr__(name: str) -> Any:
 
 
 if importlib.util.find_spec("gymnasium") is not None and importlib.util.find_spec("pettingzoo") is not None:
-    importlib.import_module("arena.envs.gym_env").register()
+    importlib.import_module("envs.gym_env").register()
 
 __all__ = [
     "ENV_ID", "SCORE_REWARD", "STUDY_REWARD", "Action", "ArenaAECEnv", "ArenaConfig", "ArenaCore",
