@@ -12,8 +12,9 @@ from arena import Battle, BattleSettings, Controller, InitialPosition
 from bots.robot import BotController, Robot
 from bots.sandbox import SandboxedBot
 
-BotSpec = str | type[Robot] | Controller | SandboxedBot
-"""A bot: a name or path understood by :func:`bots.loader.load_bot_class`, a bot class, a controller, or a
+BotSpec = str | type[Robot] | type | Controller | SandboxedBot
+"""A bot: a name or path understood by :func:`bots.loader.load_bot_class`, a bot class (or a class with a
+``controller(entropy, hang_timeout)`` class method, as :class:`bots.java.JavaBot`), a controller, or a
 :class:`bots.sandbox.SandboxedBot` (played in a confined process of its own)."""
 
 
@@ -44,12 +45,18 @@ def make_controllers(bots: Sequence[BotSpec], seed: int | None = None, sandbox: 
             # a file or module is executed afresh for each battle (its statics per battle); built-ins are ours
             reload = partial(load_bot_class, spec) if is_code_spec(spec) else None
             try:
-                controllers.append(BotController(load_bot_class(spec), entropy=entropy, reload=reload))
+                bot_class = load_bot_class(spec)
+                if issubclass(bot_class, Robot):
+                    controllers.append(BotController(bot_class, entropy=entropy, reload=reload))
+                else:  # a class that plays through a controller of its own (a Java robot)
+                    controllers.append(bot_class.controller(entropy, hang_timeout))
             except BaseException:
                 _close(controllers)
                 raise
         elif isinstance(spec, type) and issubclass(spec, Robot):
             controllers.append(BotController(spec, entropy=entropy))
+        elif isinstance(spec, type) and hasattr(spec, "controller"):
+            controllers.append(spec.controller(entropy, hang_timeout))
         else:
             controllers.append(spec)  # already a controller
     return controllers

@@ -27,8 +27,10 @@ class BotLoadError(ValueError):
 SPEC_PREFIXES: dict[str, str] = {
     "lut": "brains.specs:load_brain_bot",
     "nn": "brains.specs:load_brain_bot",
+    "java": "bots.java:load_java_bot",
 }
-"""Spec prefixes served by other packages (``lut:table.npz``, ``nn:model.pt``): prefix -> ``module:function``.
+"""Spec prefixes served by other loaders (``lut:table.npz``, ``nn:model.pt``, ``java:pkg.Bot``): prefix ->
+``module:function``.
 
 The loader looks the function up by name only when such a spec is given, so ``bots`` never imports the learners
 (the dependencies still point one way: arena <- bots <- brains)."""
@@ -70,7 +72,8 @@ def _load(spec: str, watchdog: Watchdog) -> type:
 def split_code_spec(spec: str) -> tuple[str, str]:
     """What a spec names: ('file', path), ('module', package.module), ('builtin', name) or ('data', spec).
 
-    'data' is a learned bot (``lut:``, ``nn:``): a table or weights played by the project's own code.
+    'data' is a learned bot (``lut:``, ``nn:``): a table or weights played by the project's own code; or a
+    compiled Java robot (``java:``), which runs in the JVM, not in a sandbox.
     """
     text = spec.strip()
     prefix, colon, _ = text.partition(":")
