@@ -3,9 +3,9 @@
 For each sample, ``java:sample.SpinBot`` against ``java:sample.<Bot>`` (both compiled Robocode robots, run
 unchanged through ``bots.java``) is played in tankarena; its share of 1sts is printed beside the real engine's
 from ``benchmarks/robocode_reference.json`` (the same pairings, 100 rounds) and beside tankarena's own Python ports.
-Then the speed: turns per second of the same Java battle in tankarena and in the real Robocode (with
-the ``robocode`` package installed), timed in this run: Robocode's time includes its JVM start (about 1.5 s), tankarena's
-JVM is already running by then.
+Then the speed: turns per second of the same Java battle in tankarena and in the real Robocode (with the
+``robocode`` package installed), timed in this run: Robocode's time includes its JVM start (about 1.5 s);
+tankarena's JVM is already running by then.
 
 Usage: ``python benchmarks/java_bench.py [--rounds 100] [--seed 1] [--bots Walls,Crazy] [--speed-rounds 20]``.
 """
