@@ -41,7 +41,7 @@ cdef class Battle:
     cdef public bint round_over
     cdef public object _dead_this_turn, _uniforms, _observers
     cdef public Watchdog _watchdog
-    cdef public bint _halting
+    cdef public bint _halting, _painting
     cdef public int _uniform_pos, _bullet_ids, _num_rounds
     cdef public double _width, _height, _gun_cooling_rate
     cdef public ArenaSpace space

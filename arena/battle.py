@@ -7,6 +7,7 @@ per-turn processing orders) comes from one ``numpy.random.Generator`` made from 
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import traceback
 from collections.abc import Callable, Sequence
@@ -350,8 +351,36 @@ class Battle:
         self._watchdog = Watchdog(settings.hang_timeout, settings.hang_backstop)
         self._observers: list[Callable[[TurnSnapshot], None]] = []
         self._bullet_ids = 0
+        self._painting = False
 
     # --- public API ---------------------------------------------------------------------------------------------
+    def set_painting(self, enabled: bool = True) -> None:
+        """Turn the robots' painting on or off (off by default, as in Robocode): bots with ``on_paint`` get it
+        called every turn, and what they paint comes with the snapshots (``TurnSnapshot.paint``).
+
+        Controllers that cannot paint (no ``set_painting`` method) are left alone.
+        """
+        self._painting = bool(enabled)
+        robot: _RobotPeer
+        for robot in self.robots:
+            set_painting = getattr(robot.controller, "set_painting", None)
+            if set_painting is not None:
+                set_painting(self._painting)
+
+    @property
+    def painting(self) -> bool:
+        """Whether the robots' painting is on."""
+        return self._painting
+
+    def send_interactive_event(self, event: Event) -> None:
+        """A keyboard or mouse event from a window (``arena.events.KeyPressedEvent``, ...): every robot still
+        playing gets it with its next turn, stamped with the current turn, as Robocode's interactive robots do."""
+        event = dataclasses.replace(event, time=self.time)
+        robot: _RobotPeer
+        for robot in self.robots:
+            if robot.alive:
+                self._add_event(robot, event)
+
     def add_observer(self, observer: Callable[[TurnSnapshot], None]) -> None:
         """Call ``observer`` with a snapshot after every turn (and once at the start of each round)."""
         self._observers.append(observer)
@@ -463,7 +492,9 @@ class Battle:
             for r in self.robots)
         bullets = tuple(BulletSnapshot(b.owner.index, *self._paint_position(b), b.heading, b.power, b.state, b.frame,
                                        None if b.victim is None else b.victim.index) for b in self.bullets)
-        return TurnSnapshot(self.round_num, self.time, robots, bullets, self.obstacles)
+        paint = tuple(getattr(r.controller, "paint_ops", ()) if r.alive else () for r in self.robots) \
+            if self._painting else ()
+        return TurnSnapshot(self.round_num, self.time, robots, bullets, self.obstacles, paint)
 
     @staticmethod
     def _paint_position(bullet: _BulletPeer) -> tuple[float, float]:

@@ -277,10 +277,132 @@ class BattleEndedEvent(Event):
     CRITICAL: ClassVar[bool] = True
 
 
+@dataclass(frozen=True, slots=True, kw_only=True)
+class PaintEvent(Event):
+    """Painting is on for this robot: ``on_paint(g)`` is called with its graphics, once per turn."""
+
+    DEFAULT_PRIORITY: ClassVar[int] = 5
+    HANDLER: ClassVar[str] = "on_paint"
+
+
+@dataclass(frozen=True, slots=True, kw_only=True)
+class KeyEvent(Event):
+    """A key in the battle window (Robocode's interactive events; a robot gets them while a window is watched).
+
+    ``key`` is the character typed ('a', ' ') or the key's name ('up', 'left shift'); ``key_code`` pygame's code;
+    ``modifiers`` the names of the modifier keys held ('shift', 'ctrl', 'alt', 'meta').
+    """
+
+    key: str
+    key_code: int = 0
+    modifiers: tuple[str, ...] = ()
+    DEFAULT_PRIORITY: ClassVar[int] = 98
+
+
+@dataclass(frozen=True, slots=True, kw_only=True)
+class KeyPressedEvent(KeyEvent):
+    """A key went down."""
+
+    HANDLER: ClassVar[str] = "on_key_pressed"
+
+
+@dataclass(frozen=True, slots=True, kw_only=True)
+class KeyReleasedEvent(KeyEvent):
+    """A key went up."""
+
+    HANDLER: ClassVar[str] = "on_key_released"
+
+
+@dataclass(frozen=True, slots=True, kw_only=True)
+class KeyTypedEvent(KeyEvent):
+    """A character was typed (after its key went down)."""
+
+    HANDLER: ClassVar[str] = "on_key_typed"
+
+
+@dataclass(frozen=True, slots=True, kw_only=True)
+class MouseEvent(Event):
+    """The mouse in the battle window, at (x, y) in battlefield coordinates (y up), as Robocode mirrors them.
+
+    ``button`` is 1 (left), 2 (middle), 3 (right) or 0 (none); ``click_count`` counts quick repeated clicks.
+    """
+
+    x: float
+    y: float
+    button: int = 0
+    click_count: int = 0
+    modifiers: tuple[str, ...] = ()
+    DEFAULT_PRIORITY: ClassVar[int] = 98
+
+
+@dataclass(frozen=True, slots=True, kw_only=True)
+class MouseMovedEvent(MouseEvent):
+    """The mouse moved with no button down."""
+
+    HANDLER: ClassVar[str] = "on_mouse_moved"
+
+
+@dataclass(frozen=True, slots=True, kw_only=True)
+class MouseDraggedEvent(MouseEvent):
+    """The mouse moved with a button down."""
+
+    HANDLER: ClassVar[str] = "on_mouse_dragged"
+
+
+@dataclass(frozen=True, slots=True, kw_only=True)
+class MousePressedEvent(MouseEvent):
+    """A mouse button went down."""
+
+    HANDLER: ClassVar[str] = "on_mouse_pressed"
+
+
+@dataclass(frozen=True, slots=True, kw_only=True)
+class MouseReleasedEvent(MouseEvent):
+    """A mouse button went up."""
+
+    HANDLER: ClassVar[str] = "on_mouse_released"
+
+
+@dataclass(frozen=True, slots=True, kw_only=True)
+class MouseClickedEvent(MouseEvent):
+    """A mouse button went down and up without the mouse moving."""
+
+    HANDLER: ClassVar[str] = "on_mouse_clicked"
+
+
+@dataclass(frozen=True, slots=True, kw_only=True)
+class MouseEnteredEvent(MouseEvent):
+    """The mouse came into the battlefield."""
+
+    HANDLER: ClassVar[str] = "on_mouse_entered"
+
+
+@dataclass(frozen=True, slots=True, kw_only=True)
+class MouseExitedEvent(MouseEvent):
+    """The mouse left the battlefield."""
+
+    HANDLER: ClassVar[str] = "on_mouse_exited"
+
+
+@dataclass(frozen=True, slots=True, kw_only=True)
+class MouseWheelMovedEvent(MouseEvent):
+    """The mouse wheel turned: ``wheel_rotation`` notches, negative away from the user (up), as Java's."""
+
+    wheel_rotation: int = 0
+    HANDLER: ClassVar[str] = "on_mouse_wheel_moved"
+
+
+INTERACTIVE_EVENT_CLASSES: tuple[type[Event], ...] = (
+    KeyPressedEvent, KeyReleasedEvent, KeyTypedEvent, MouseMovedEvent, MouseDraggedEvent, MousePressedEvent,
+    MouseReleasedEvent, MouseClickedEvent, MouseEnteredEvent, MouseExitedEvent, MouseWheelMovedEvent)
+"""The keyboard and mouse events a watched battle sends to its robots."""
+
+
 EVENT_CLASSES: dict[str, type[Event]] = {
     cls.__name__: cls
     for cls in (ScannedRobotEvent, HitByBulletEvent, HitRobotEvent, HitWallEvent, BulletHitEvent,
                 BulletHitBulletEvent, BulletMissedEvent, RobotDeathEvent, CustomEvent, StatusEvent,
-                SkippedTurnEvent, WinEvent, DeathEvent, RoundEndedEvent, BattleEndedEvent)
+                SkippedTurnEvent, WinEvent, DeathEvent, RoundEndedEvent, BattleEndedEvent, PaintEvent,
+                *INTERACTIVE_EVENT_CLASSES)
 }
 """Event classes by Robocode name, for ``set_event_priority``."""

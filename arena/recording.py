@@ -21,6 +21,10 @@ File format ``tankarena-recording``, version 1: a zip archive (deflate) of ``hea
 - ``events.npy``: int32 (E, 4), round, turn, kind (index into ``event_kinds``), robot; ``death`` is the turn a
   robot died (its explosion starts then).
 
+- ``paint.json`` (only in recordings of battles with painting on, ``tankarena battle --paint``): what the robots
+  painted, a list of ``[frame, robot, kind, [r, g, b, alpha], stroke, [values...], text]`` with ``kind`` an
+  index into ``arena.paint.KINDS`` (see ``arena.paint.PaintOp``). Readers that do not know it ignore it.
+
 The two float64 arrays are stored packed so that deflate shrinks them, losslessly: as uint8 (8, size), the
 byte planes of the values laid out with the frame (bullet) axis last, each XOR'd with the value before it on
 that axis. Replaying a recording therefore gives back the battle's snapshots exactly.
@@ -37,12 +41,14 @@ import os
 import zipfile
 import zlib
 from collections.abc import Callable, Collection, Iterator, Mapping
-from dataclasses import asdict, dataclass, fields
+from dataclasses import asdict, dataclass, field, fields
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
 from arena.battle import BattleSettings
+from arena.paint import KINDS as PAINT_KINDS
+from arena.paint import PaintOp
 from arena.snapshot import BulletSnapshot, RobotSnapshot, TurnSnapshot
 
 if TYPE_CHECKING:
@@ -106,6 +112,8 @@ class Recording:
     bullets: np.ndarray
     results: dict[str, Any] | None = None
     source: str = "tankarena"
+    paint: Mapping[int, tuple[tuple[PaintOp, ...], ...]] = field(default_factory=dict)
+    """What the robots painted: frame -> each robot's paint operations (only frames where some robot painted)."""
 
     @property
     def num_frames(self) -> int:
@@ -131,8 +139,8 @@ class Recording:
         rows = self.events[(self.events[:, 0] == round_num) & (self.events[:, 2] == _DEATH)]
         return {int(robot): int(turn) for _, turn, _, robot in rows}
 
-    def snapshot(self, frame: int) -> TurnSnapshot:
-        """The battle as it was at one frame."""
+    def snapshot(self, frame: int, paint: bool = True) -> TurnSnapshot:
+        """The battle as it was at one frame, with what the robots painted if recorded (and ``paint``)."""
         robots = tuple(
             RobotSnapshot(name, *values[:8], bool(values[8]), values[9], values[10],
                           *(None if c[0] < 0 else tuple(c) for c in colors))
@@ -144,12 +152,13 @@ class Recording:
                            None if victim < 0 else victim)
             for (x, y, heading, power), (owner, state, age, victim)
             in zip(self.bullets[start:stop].tolist(), self.bullet_codes[start:stop].tolist(), strict=True))
-        return TurnSnapshot(int(self.rounds[frame]), int(self.times[frame]), robots, bullets)
+        painted = self.paint.get(frame, ()) if paint else ()
+        return TurnSnapshot(int(self.rounds[frame]), int(self.times[frame]), robots, bullets, paint=painted)
 
-    def snapshots(self, round_num: int | None = None) -> Iterator[TurnSnapshot]:
+    def snapshots(self, round_num: int | None = None, paint: bool = True) -> Iterator[TurnSnapshot]:
         """The snapshots of one round (or of all rounds), in order."""
         for frame in self.frames(round_num):
-            yield self.snapshot(frame)
+            yield self.snapshot(frame, paint)
 
     def save(self, path: str | os.PathLike[str]) -> None:
         """Write the recording as a compressed zip file (format version :data:`VERSION`)."""
@@ -164,6 +173,11 @@ class Recording:
                 buffer = io.BytesIO()
                 np.save(buffer, _pack_floats(array) if name in _PACKED else array, allow_pickle=False)
                 archive.writestr(f"{name}.npy", buffer.getvalue())
+            if self.paint:
+                archive.writestr("paint.json", json.dumps(
+                    [[frame, robot, PAINT_KINDS.index(op.kind), list(op.color), op.stroke, list(op.values), op.text]
+                     for frame, per_robot in sorted(self.paint.items())
+                     for robot, ops in enumerate(per_robot) for op in ops], separators=(",", ":")))
 
     @classmethod
     def load(cls, path: str | os.PathLike[str]) -> Recording:
@@ -173,6 +187,7 @@ class Recording:
             with zipfile.ZipFile(path) as archive:
                 header = _read_header(archive, where)
                 stored = {name: _read_array(archive, name, where) for name in _ARRAYS}
+                painted = archive.read("paint.json") if "paint.json" in archive.namelist() else None
         except (zipfile.BadZipFile, zlib.error, EOFError) as exc:
             raise RecordingError(f"{where}: not a tankarena recording, or a truncated or corrupt one "
                                  f"({exc})") from None
@@ -185,8 +200,9 @@ class Recording:
             settings = BattleSettings(**{k: v for k, v in header["settings"].items() if k in known})
         except (TypeError, ValueError, AttributeError) as exc:
             raise RecordingError(f"{where}: bad battle settings in the recording's header: {exc}") from None
+        paint = _read_paint(painted, len(names), len(arrays["times"]), where) if painted is not None else {}
         return cls(settings, names, header.get("seed"), **arrays, results=header.get("results"),
-                   source=str(header.get("source", "tankarena")))
+                   source=str(header.get("source", "tankarena")), paint=paint)
 
     @classmethod
     def from_robocode_xml(cls, path: str | os.PathLike[str], rounds: int | Collection[int] | None = None,
@@ -272,12 +288,17 @@ class _Packer:
         self._pending: list[TurnSnapshot] = []
         self._events: list[tuple[int, int, int, int]] = []
         self._last_alive: tuple[int, np.ndarray] = (-1, np.ones(0, bool))
+        self._frames = 0
+        self._paint: dict[int, tuple[tuple[PaintOp, ...], ...]] = {}
 
     def add(self, snapshot: TurnSnapshot) -> None:
         if self.names is None:
             self.names = tuple(r.name for r in snapshot.robots)
         if self._pending and self._pending[-1].round != snapshot.round:
             self._flush()
+        if snapshot.paint and any(snapshot.paint):
+            self._paint[self._frames] = snapshot.paint
+        self._frames += 1
         self._pending.append(snapshot)
 
     def _flush(self) -> None:
@@ -323,7 +344,7 @@ class _Packer:
         events = np.array(self._events, dtype=np.int32).reshape(-1, 4)
         as_dict = results if results is None or isinstance(results, dict) else results.to_dict()
         return Recording(settings, self.names, seed, bullet_offsets=offsets, events=events, results=as_dict,
-                         source=source, **arrays)
+                         source=source, paint=dict(self._paint), **arrays)
 
 
 def _pack_floats(values: np.ndarray) -> np.ndarray:
@@ -339,6 +360,22 @@ def _unpack_floats(planes: np.ndarray, shape: tuple[int, ...]) -> np.ndarray:
     deltas = np.ascontiguousarray(planes.T).view(np.uint64).reshape(*shape[1:], shape[0])
     bits = np.bitwise_xor.accumulate(deltas, axis=-1) if shape[0] else deltas
     return np.ascontiguousarray(np.moveaxis(bits.view(np.float64), -1, 0))
+
+
+def _read_paint(data: bytes, robot_count: int, frames: int, where: str) -> dict[int, tuple[tuple[PaintOp, ...], ...]]:
+    """The ``paint.json`` member as frame -> each robot's paint operations."""
+    try:
+        rows = json.loads(data)
+        per_frame: dict[int, list[list[PaintOp]]] = {}
+        for frame, robot, kind, color, stroke, values, text in rows:
+            if not (0 <= frame < frames and 0 <= robot < robot_count and 0 <= kind < len(PAINT_KINDS)):
+                raise ValueError("a paint operation out of range")
+            ops = per_frame.setdefault(int(frame), [[] for _ in range(robot_count)])
+            ops[robot].append(PaintOp(PAINT_KINDS[kind], tuple(int(c) for c in color), float(stroke),
+                                      tuple(float(v) for v in values), str(text)))
+    except (json.JSONDecodeError, UnicodeDecodeError, ValueError, TypeError) as exc:
+        raise RecordingError(f"{where}: corrupt paint.json in the recording ({exc})") from None
+    return {frame: tuple(tuple(ops) for ops in robots) for frame, robots in per_frame.items()}
 
 
 def _read_header(archive: zipfile.ZipFile, where: str) -> dict[str, Any]:

@@ -10,12 +10,27 @@ from __future__ import annotations
 import math
 import os
 import time
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any, Protocol
 
 import numpy as np
 
+from arena.events import (
+    Event,
+    KeyPressedEvent,
+    KeyReleasedEvent,
+    KeyTypedEvent,
+    MouseClickedEvent,
+    MouseDraggedEvent,
+    MouseEnteredEvent,
+    MouseExitedEvent,
+    MouseMovedEvent,
+    MousePressedEvent,
+    MouseReleasedEvent,
+    MouseWheelMovedEvent,
+)
+from arena.paint import PaintOp, ellipse_points
 from arena.snapshot import BulletSnapshot, RobotSnapshot, TurnSnapshot
 
 if TYPE_CHECKING:
@@ -59,8 +74,14 @@ class DrawBackend(Protocol):
     def line(self, start: Point, end: Point, color: RGB, width: float = 1.0) -> None:
         """A straight line, ``width`` in battlefield pixels."""
 
-    def text(self, position: Point, text: str, color: RGB, size: float, anchor: str = "center") -> None:
-        """Text of ``size`` battlefield pixels; ``anchor`` is 'center' or 'topleft'; kept inside the canvas."""
+    def text(self, position: Point, text: str, color: RGB, size: float, anchor: str = "center",
+             alpha: int = 255) -> None:
+        """Text of ``size`` battlefield pixels; ``anchor`` is 'center', 'topleft' or 'bottomleft'; kept inside the
+        canvas; see-through when ``alpha`` < 255."""
+
+    def lines(self, points: Sequence[Point], color: RGB, width: float = 1.0, closed: bool = False,
+              alpha: int = 255) -> None:
+        """A polyline ``width`` battlefield pixels wide, opaque or see-through."""
 
 
 def _pygame() -> Any:
@@ -112,7 +133,8 @@ class PygameBackend:
         self.pg.draw.line(self.surface, color, self.to_screen(start), self.to_screen(end),
                           max(1, round(width * self.scale)))
 
-    def text(self, position: Point, text: str, color: RGB, size: float, anchor: str = "center") -> None:
+    def text(self, position: Point, text: str, color: RGB, size: float, anchor: str = "center",
+             alpha: int = 255) -> None:
         pixels = max(11, round(size * self.scale))
         key = (text, color, pixels)
         image = self._texts.get(key)
@@ -123,10 +145,28 @@ class PygameBackend:
             if len(self._texts) > 1000:
                 self._texts.clear()
             image = self._texts[key] = font.render(text, True, color)
+        if alpha < 255:
+            image = image.copy()
+            image.set_alpha(alpha)
         x, y = self.to_screen(position)
-        rect = image.get_rect(center=(round(x), round(y))) if anchor == "center" \
-            else image.get_rect(topleft=(round(x), round(y)))
+        at = (round(x), round(y))
+        rect = image.get_rect(center=at) if anchor == "center" else image.get_rect(bottomleft=at) \
+            if anchor == "bottomleft" else image.get_rect(topleft=at)
         self.surface.blit(image, rect.clamp(self.surface.get_rect()))  # a name at a wall stays in the image
+
+    def lines(self, points: Sequence[Point], color: RGB, width: float = 1.0, closed: bool = False,
+              alpha: int = 255) -> None:
+        if len(points) < 2:
+            return
+        screen = [self.to_screen(p) for p in points]
+        pixels = max(1, round(width * self.scale))
+        if alpha >= 255:
+            self.pg.draw.lines(self.surface, color, closed, screen, pixels)
+            return
+        area = self.pg.draw.lines(self._overlay, (*color, alpha), closed, screen, pixels).clip(
+            self.surface.get_rect())
+        self.surface.blit(self._overlay, area, area)
+        self._overlay.fill((0, 0, 0, 0), area)
 
 
 # --- what a battle looks like -------------------------------------------------------------------------------
@@ -296,10 +336,48 @@ def draw_beams(backend: DrawBackend, beams: Beams) -> None:
         backend.line((beams.x, beams.y), end, BEAM_COLOR)
 
 
+def draw_paint(backend: DrawBackend, ops: Sequence[PaintOp]) -> None:
+    """What a robot painted (``arena.paint``): shapes in their colours and alpha, outlines at their stroke width."""
+    for op in ops:
+        kind, (r, g, b, alpha), stroke, v = op.kind, op.color, op.stroke, op.values
+        if alpha == 0:
+            continue
+        color = (r, g, b)
+        if kind == "line":
+            backend.lines([(v[0], v[1]), (v[2], v[3])], color, stroke, False, alpha)
+        elif kind in ("draw_rect", "fill_rect"):
+            x, y, w, h = v
+            corners = [(x, y), (x + w, y), (x + w, y + h), (x, y + h)]
+            if kind == "fill_rect":
+                backend.polygon(corners, color, alpha)
+            else:
+                backend.lines(corners, color, stroke, True, alpha)
+        elif kind in ("draw_oval", "fill_oval"):
+            points = ellipse_points(*v)
+            if kind == "fill_oval":
+                backend.polygon(points, color, alpha)
+            else:
+                backend.lines(points, color, stroke, True, alpha)
+        elif kind in ("draw_arc", "fill_arc"):
+            points = ellipse_points(*v)
+            if kind == "fill_arc":
+                backend.polygon([(v[0] + v[2] / 2, v[1] + v[3] / 2), *points], color, alpha)
+            else:
+                backend.lines(points, color, stroke, False, alpha)
+        elif kind in ("draw_polygon", "fill_polygon"):
+            points = list(zip(v[0::2], v[1::2], strict=True))
+            if kind == "fill_polygon" and len(points) >= 3:
+                backend.polygon(points, color, alpha)
+            else:
+                backend.lines(points, color, stroke, True, alpha)
+        elif kind == "string" and op.text:
+            backend.text((v[0], v[1]), op.text, color, v[2], "bottomleft", alpha)
+
+
 def draw_battle(backend: DrawBackend, snapshot: TurnSnapshot, deaths: Mapping[int, int],
                 beams: Sequence[Beams] = (), height: float = math.inf) -> None:
     """A whole turn: ground, obstacles, radar sweeps, laser beams, tanks, bullets, explosions, bars and names
-    (kept inside a ``height``-high field)."""
+    (kept inside a ``height``-high field), then what the robots painted, if the snapshot has it."""
     backend.fill(BACKGROUND)
     draw_obstacles(backend, snapshot.obstacles)
     robots = snapshot.robots
@@ -320,6 +398,8 @@ def draw_battle(backend: DrawBackend, snapshot: TurnSnapshot, deaths: Mapping[in
     for robot in robots:
         if robot.alive:
             draw_labels(backend, robot, height)
+    for ops in snapshot.paint:
+        draw_paint(backend, ops)
 
 
 class DeathClock:
@@ -391,10 +471,15 @@ class Viewer:
 
     Keys: space pauses, right arrow steps one turn, + and - double or halve the speed, n jumps to the next
     round, q or escape closes the window. ``tps`` is the speed in turns per second.
+
+    With ``on_input`` (a live battle's ``send_interactive_event``), the keyboard and the mouse belong to the robots
+    (Robocode's interactive events, in battlefield coordinates); the window's keys then need Ctrl held (Ctrl+space,
+    Ctrl+right arrow, ...), but for escape.
     """
 
     def __init__(self, width: int, height: int, num_rounds: int | None = None, scale: float | None = None,
-                 tps: float = 30.0, title: str = "tankarena") -> None:
+                 tps: float = 30.0, title: str = "tankarena",
+                 on_input: Callable[[Event], None] | None = None) -> None:
         if not tps > 0:
             raise ValueError(f"the speed must be a positive number of turns per second, not {tps}")
         pg = self.pg = _pygame()
@@ -419,6 +504,8 @@ class Viewer:
         self._skipped = 0
         self._clock = DeathClock()
         self._due = time.perf_counter()
+        self.on_input = on_input
+        self._pressed_at: dict[int, tuple[int, int]] = {}
         self._caption()
 
     def __call__(self, snapshot: TurnSnapshot) -> None:
@@ -479,10 +566,15 @@ class Viewer:
     def _handle_events(self, round_num: int | None = None) -> None:
         pg = self.pg
         for event in pg.event.get():
-            if event.type == pg.QUIT or (event.type == pg.KEYDOWN and event.key in (pg.K_q, pg.K_ESCAPE)):
+            controls = self.on_input is None or bool(getattr(event, "mod", 0) & pg.KMOD_CTRL)
+            if event.type == pg.QUIT or (event.type == pg.KEYDOWN and (
+                    event.key == pg.K_ESCAPE or (controls and event.key == pg.K_q))):
                 self.close()
                 return
-            if event.type != pg.KEYDOWN:
+            if self.on_input is not None and not (controls and event.type == pg.KEYDOWN):
+                for robot_event in self.robot_events(event):
+                    self.on_input(robot_event)
+            if event.type != pg.KEYDOWN or not controls:
                 continue
             if event.key == pg.K_SPACE:
                 self.paused = not self.paused
@@ -501,6 +593,60 @@ class Viewer:
                 continue
             self._caption()
 
+    def robot_events(self, event: Any) -> list[Event]:
+        """A pygame event as the robots' interactive events (Robocode's, in battlefield coordinates)."""
+        pg = self.pg
+        modifiers = _modifiers(pg, getattr(event, "mod", None))
+        if event.type in (pg.KEYDOWN, pg.KEYUP):
+            name = pg.key.name(event.key)
+            typed = getattr(event, "unicode", "")
+            key = typed if typed and typed.isprintable() else name
+            if event.type == pg.KEYUP:
+                return [KeyReleasedEvent(key=key if len(key) == 1 else name, key_code=event.key, modifiers=modifiers)]
+            pressed = KeyPressedEvent(key=key, key_code=event.key, modifiers=modifiers)
+            return [pressed, KeyTypedEvent(key=typed, key_code=event.key, modifiers=modifiers)] if typed else [pressed]
+        if event.type == pg.MOUSEWHEEL:
+            x, y = self._battlefield(pg.mouse.get_pos())
+            return [MouseWheelMovedEvent(x=x, y=y, wheel_rotation=-int(event.y), modifiers=modifiers)]
+        if event.type in (pg.MOUSEMOTION, pg.MOUSEBUTTONDOWN, pg.MOUSEBUTTONUP):
+            x, y = self._battlefield(event.pos)
+            if event.type == pg.MOUSEMOTION:
+                self._pressed_at.clear()
+                buttons = [i + 1 for i, down in enumerate(event.buttons) if down]
+                if buttons:
+                    return [MouseDraggedEvent(x=x, y=y, button=buttons[0], modifiers=modifiers)]
+                return [MouseMovedEvent(x=x, y=y, modifiers=modifiers)]
+            if event.button > 3:  # pygame's wheel as buttons 4 and 5: MOUSEWHEEL tells it
+                return []
+            if event.type == pg.MOUSEBUTTONDOWN:
+                self._pressed_at[event.button] = event.pos
+                return [MousePressedEvent(x=x, y=y, button=event.button, click_count=1, modifiers=modifiers)]
+            released = MouseReleasedEvent(x=x, y=y, button=event.button, click_count=1, modifiers=modifiers)
+            if self._pressed_at.pop(event.button, None) == event.pos:
+                return [released, MouseClickedEvent(x=x, y=y, button=event.button, click_count=1,
+                                                    modifiers=modifiers)]
+            return [released]
+        entered, left = getattr(pg, "WINDOWENTER", None), getattr(pg, "WINDOWLEAVE", None)
+        if event.type in (entered, left) and event.type is not None:
+            x, y = self._battlefield(pg.mouse.get_pos())
+            return [(MouseEnteredEvent if event.type == entered else MouseExitedEvent)(x=x, y=y)]
+        return []
+
+    def _battlefield(self, position: tuple[int, int]) -> tuple[float, float]:
+        """A window pixel as battlefield coordinates (y up)."""
+        scale = self.renderer.scale
+        return position[0] / scale, self.renderer.height - position[1] / scale
+
     def _caption(self) -> None:
         state = "paused" if self.paused else f"{self.tps:g} turns/s"
-        self.pg.display.set_caption(f"{self.title}: {state}  (space, right arrow, + / -, n, q)")
+        keys = "Ctrl+ space, right arrow, + / -, n, q; the rest go to the robots" if self.on_input is not None \
+            else "space, right arrow, + / -, n, q"
+        self.pg.display.set_caption(f"{self.title}: {state}  ({keys})")
+
+
+def _modifiers(pg: Any, mod: int | None) -> tuple[str, ...]:
+    """The modifier keys held, by name, from a pygame modifier mask (the keyboard's state if None)."""
+    if mod is None:
+        mod = pg.key.get_mods()
+    return tuple(name for name, mask in (("shift", pg.KMOD_SHIFT), ("ctrl", pg.KMOD_CTRL), ("alt", pg.KMOD_ALT),
+                                         ("meta", pg.KMOD_META)) if mod & mask)

@@ -4,6 +4,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from arena.paint import PaintOp
+
 Color = tuple[int, int, int] | None
 
 
@@ -59,3 +61,5 @@ class TurnSnapshot:
     bullets: tuple[BulletSnapshot, ...]
     obstacles: tuple[tuple[tuple[float, float], ...], ...] = ()
     """The battle's static obstacles, each a tuple of (x, y) vertices (the same object every turn)."""
+    paint: tuple[tuple[PaintOp, ...], ...] = ()
+    """What each robot painted this turn (``arena.paint``), in robot order; empty while painting is off."""

@@ -10,17 +10,17 @@ cdef class BotController
 cdef class _EventManager:
     cdef public object robot, queue, custom_events, top_event, interruptible, priorities, handlers
     cdef public long long top_priority
-    cdef public bint wants_status
+    cdef public bint wants_status, paints
 
     cpdef new_turn(self, status, events=*)
     cpdef process_events(self, time)
 
 cdef class Robot:
-    cdef public object _controller, _statics, _status, _saved, out, random
+    cdef public object _controller, _statics, _status, _saved, out, random, _graphics
     cdef public Commands _commands
     cdef public _EventManager _events
     cdef public double _fired_energy, _fired_heat
-    cdef public bint _stopped, _testing_condition
+    cdef public bint _stopped, _testing_condition, _painting
 
     @cython.locals(controller=BotController)
     cpdef execute_turn(self)
@@ -33,8 +33,8 @@ cdef class RateControlRobot(AdvancedRobot):
 
 cdef class BotController:
     cdef public object bot_class, reload, name, kind, failure, entropy, engine, robot, _greenlet, _round_class
-    cdef public object _last_events, output, handler_errors
-    cdef public bint stopping
+    cdef public object _last_events, output, handler_errors, paint_ops
+    cdef public bint stopping, painting
     cdef public int bullet_count, _round_num
     cdef public long long handler_exceptions
     cdef object __weakref__  # its robot and greenlet refer to it weakly

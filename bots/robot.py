@@ -30,11 +30,13 @@ from arena.events import (
     Bullet,
     CustomEvent,
     Event,
+    PaintEvent,
     RobotStatus,
     ScannedRobotEvent,
     StatusEvent,
 )
 from arena.interrupts import user_interrupted
+from arena.paint import Graphics
 from arena.watchdog import BotTimeout
 
 _NO_PRIORITY = -(2**31)
@@ -154,6 +156,10 @@ class _EventManager:
                          if getattr(cls, name) is not getattr(Robot, name)}
         self.wants_status = "on_status" in self.handlers
         """StatusEvents are queued only for bots that handle them: they are dispatched at once otherwise."""
+        self.paints = False
+        """A PaintEvent is queued every turn: the bot has ``on_paint`` and painting is on for it."""
+        if "on_paint" in self.handlers:
+            self.handlers["on_paint"] = lambda _event: robot.on_paint(robot.get_graphics())
 
     def priority(self, event: Event) -> int:
         cls = type(event)
@@ -170,6 +176,8 @@ class _EventManager:
         """Queue a turn's status and events, then dispatch them (what every ``execute()`` ends with)."""
         if self.wants_status:
             self.queue.append(StatusEvent(time=status.time, status=status))
+        if self.paints:
+            self.queue.append(PaintEvent(time=status.time))
         self.queue.extend(events)
         self.process_events(status.time)
 
@@ -274,6 +282,43 @@ class Robot:
 
     def on_custom_event(self, event: Event) -> None:
         """A custom event's condition tested true."""
+
+    def on_paint(self, g: Graphics) -> None:
+        """Painting is on for this robot: draw on ``g`` (battlefield coordinates, y up); called once per turn."""
+
+    # --- interactive events: keyboard and mouse in a watched battle's window (battlefield coordinates) ----------
+    def on_key_pressed(self, event: Event) -> None:
+        """A key went down."""
+
+    def on_key_released(self, event: Event) -> None:
+        """A key went up."""
+
+    def on_key_typed(self, event: Event) -> None:
+        """A character was typed."""
+
+    def on_mouse_moved(self, event: Event) -> None:
+        """The mouse moved with no button down."""
+
+    def on_mouse_dragged(self, event: Event) -> None:
+        """The mouse moved with a button down."""
+
+    def on_mouse_pressed(self, event: Event) -> None:
+        """A mouse button went down."""
+
+    def on_mouse_released(self, event: Event) -> None:
+        """A mouse button went up."""
+
+    def on_mouse_clicked(self, event: Event) -> None:
+        """A mouse button was clicked."""
+
+    def on_mouse_entered(self, event: Event) -> None:
+        """The mouse came into the battlefield."""
+
+    def on_mouse_exited(self, event: Event) -> None:
+        """The mouse left the battlefield."""
+
+    def on_mouse_wheel_moved(self, event: Event) -> None:
+        """The mouse wheel turned."""
 
     # --- blocking calls -----------------------------------------------------------------------------------------
     def ahead(self, distance: float) -> None:
@@ -474,6 +519,11 @@ class Robot:
         """This robot's name in the battle."""
         return self._statics.name
 
+    def get_graphics(self) -> Graphics:
+        """This robot's graphics, to paint on outside ``on_paint`` too; what is painted shows with the turn's
+        commands. While painting is off for the robot, calls on it are dropped."""
+        return self._graphics
+
     # --- the machinery ------------------------------------------------------------------------------------------
     def _attach(self, controller: BotController, statics: RobotStatics, commands: Commands,
                 status: RobotStatus) -> None:
@@ -488,6 +538,9 @@ class Robot:
         self._saved = (0.0, 0.0, 0.0, 0.0)
         self._testing_condition = False
         self._events = _EventManager(self)
+        self._graphics = Graphics()
+        self._painting = False
+        self._set_painting(controller.painting)
         self.out = BotOutput()
         seed = np.random.SeedSequence(entropy=controller.entropy, spawn_key=(statics.index, status.round_num))
         self.random = np.random.default_rng(seed)
@@ -501,6 +554,8 @@ class Robot:
         if controller is None or controller.stopping:
             raise _RobotStopped
         engine = controller.engine
+        if self._painting:
+            controller.paint_ops = self._graphics.take()
         controller = None  # not held while suspended: a dropped battle's controller must be freeable
         status, events = engine.switch()
         self._status = status
@@ -596,6 +651,14 @@ class Robot:
             controller.handler_exceptions += 1
             if len(controller.handler_errors) < MAX_KEPT_HANDLER_ERRORS:
                 controller.handler_errors.append((self._status.time, event_name, text))
+
+    def _set_painting(self, enabled: bool) -> None:
+        """Painting on or off for this robot: its graphics keep calls, ``on_paint`` is called every turn."""
+        self._painting = bool(enabled)
+        self._graphics.enabled = self._painting
+        if not self._painting:
+            self._graphics.ops.clear()
+        self._events.paints = self._painting and "on_paint" in self._events.handlers
 
     def _test_condition(self, condition: Condition) -> bool:
         self._testing_condition = True
@@ -935,6 +998,17 @@ class BotController:
         """Exceptions this bot's handlers raised since the engine last took them (Robocode logs them, goes on)."""
         self.handler_errors: list[tuple[int, str, str]] = []
         """The first of them, as (turn, event class, exception text)."""
+        self.painting = False
+        """Painting is on for this bot (``set_painting``)."""
+        self.paint_ops: tuple = ()
+        """What the bot painted with its last commands (``arena.paint.PaintOp``s), while painting is on."""
+
+    def set_painting(self, enabled: bool) -> None:
+        """Turn painting on or off for this bot, as Robocode's battle view does per robot."""
+        self.painting = bool(enabled)
+        self.paint_ops = ()
+        if self.robot is not None:
+            self.robot._set_painting(self.painting)
 
     def take_handler_errors(self) -> tuple[int, list[tuple[int, str, str]]]:
         """The handler exceptions since the last call: their count and the first few of them."""
@@ -960,6 +1034,7 @@ class BotController:
         self.failure = None
         self.stopping = False
         self.bullet_count = 0
+        self.paint_ops = ()
         self.engine = greenlet.getcurrent()
         robot = self._round_class.__new__(self._round_class)
         robot._attach(self, statics, commands, status)

@@ -39,6 +39,9 @@ def battle(
                                                 show_default=False)] = None,
     watch: Annotated[bool, typer.Option("--watch", help="Watch the battle in a window as it runs.")] = False,
     tps: Annotated[float, typer.Option(help="Turns per second with --watch.")] = 30.0,
+    paint: Annotated[bool, typer.Option(
+        "--paint", help="Turn the robots' painting on (on_paint), shown with --watch and kept by --record; off "
+                        "by default, as in Robocode.")] = False,
     sandbox: Annotated[bool, typer.Option(
         "--sandbox/--no-sandbox",
         help="Play bots from files and modules each in a confined process (the default); --no-sandbox runs "
@@ -67,7 +70,7 @@ def battle(
             typer.echo(f"warning: {partial}", err=True)
     except (BotLoadError, ValueError) as exc:
         fail(str(exc))
-    finish_outputs = replay_cmd.live_outputs(the_battle, record, watch, tps)
+    finish_outputs = replay_cmd.live_outputs(the_battle, record, watch, tps, paint)
     outcome = _run_with_progress(the_battle, rounds)
     finish_outputs(outcome)
     for fault in outcome.faults:

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 from collections.abc import Callable
 from pathlib import Path
 from typing import TYPE_CHECKING, Annotated
@@ -14,6 +15,7 @@ if TYPE_CHECKING:
     from PIL import Image
 
     from arena import Battle, BattleResults, RobotSnapshot
+    from arena.events import Event
     from arena.recording import Recording
 
 GIF_MAX_FPS = 50
@@ -40,6 +42,8 @@ def replay(
     window: Annotated[bool, typer.Option(
         "--window", help="Watch it in a window: space pauses, right arrow steps, + / - change the speed, "
                          "n skips to the next round, q quits.")] = False,
+    paint: Annotated[bool, typer.Option(
+        "--paint", help="Draw what the robots painted (recorded with 'tankarena battle --record --paint').")] = False,
 ) -> None:
     """Replay a recorded battle: as an animation, as PNG frames or in a window (without any: describe it)."""
     if step < 1:
@@ -63,6 +67,11 @@ def replay(
     if gif is None and png_every is None and not window:
         typer.echo(describe(recording, file))
         return
+    if paint and not recording.paint:
+        typer.echo(f"warning: {file} holds no painting (record with 'tankarena battle --record FILE --paint')",
+                   err=True)
+    if not paint:
+        recording = dataclasses.replace(recording, paint={})
     if png_every is not None:
         every, folder = png_every
         count = _write_pngs(recording, rounds, every, folder, scale or 1.0)
@@ -82,7 +91,9 @@ def describe(recording: Recording, file: Path) -> str:
     lines = [f"{file}: {kind}, {settings.width}x{settings.height}{seed}",
              f"robots: {', '.join(recording.names)}",
              f"rounds: {_round_list(recording.round_numbers)} of {settings.num_rounds}, "
-             f"{recording.num_frames} recorded turns"]
+             f"{recording.num_frames} recorded turns"
+             + (f", {len(recording.paint)} of them with the robots' painting (show it with --paint)"
+                if recording.paint else "")]
     for row in (recording.results or {}).get("robots", []):
         won = row.get("firsts", 0)
         lines.append(f"  {row.get('rank', '?')}. {row.get('name')}: {row.get('total_score', 0):.0f} points, "
@@ -90,11 +101,16 @@ def describe(recording: Recording, file: Path) -> str:
     return "\n".join(lines)
 
 
-def live_outputs(battle: Battle, record: Path | None, watch: bool, tps: float
+def live_outputs(battle: Battle, record: Path | None, watch: bool, tps: float, paint: bool = False
                  ) -> Callable[[BattleResults], None]:
-    """Attach ``battle``'s recorder and window; returns what to call with the results when it is over."""
+    """Attach ``battle``'s recorder and window (with the robots' painting on if ``paint``); returns what to call
+    with the results when it is over. The window passes keyboard and mouse to the robots."""
     if watch and not tps > 0:
         fail(f"--tps must be positive, not {tps}")
+    if paint and record is None and not watch:
+        fail("--paint shows what the robots paint in the window or the recording: add --watch or --record FILE")
+    if paint:
+        battle.set_painting(True)
     if record is not None and not record.parent.is_dir():
         fail(f"cannot write the recording {record}: no directory {record.parent}")
     recorder = viewer = None
@@ -105,7 +121,7 @@ def live_outputs(battle: Battle, record: Path | None, watch: bool, tps: float
         battle.add_observer(recorder)
     if watch:
         viewer = _open_viewer(battle.settings.width, battle.settings.height, battle.settings.num_rounds, tps,
-                              None)
+                              None, battle.send_interactive_event)
         battle.add_observer(viewer)
 
     def finish(results: BattleResults) -> None:
@@ -215,11 +231,12 @@ def _with_last(frames: range, step: int) -> list[int]:
     return chosen
 
 
-def _open_viewer(width: int, height: int, num_rounds: int, tps: float, scale: float | None):  # noqa: ANN202
+def _open_viewer(width: int, height: int, num_rounds: int, tps: float, scale: float | None,  # noqa: ANN202
+                 on_input: Callable[[Event], None] | None = None):
     try:
         from arena.render import Viewer
 
-        return Viewer(width, height, num_rounds, scale=scale, tps=tps)
+        return Viewer(width, height, num_rounds, scale=scale, tps=tps, on_input=on_input)
     except ImportError as exc:
         fail(str(exc))
     except Exception as exc:  # noqa: BLE001 - pygame.error without a display; pygame is imported lazily

@@ -154,9 +154,10 @@ class _Player:
             failure = None
             try:
                 if op == "start":
-                    _, statics, state, status = message
+                    _, statics, state, status, painting = message
                     self.name = statics.name
                     self._apply(state)
+                    self.controller.set_painting(painting)
                     self.controller.start_round(statics, self.commands, status)
                 elif op == "think":
                     status, events, updates = protocol.unpack_turn(raw, self.commands)
@@ -182,8 +183,9 @@ class _Player:
             else:
                 self.colors = colors
             errors = self.controller.take_handler_errors()
+            ops = self.controller.paint_ops if self.controller.painting else ()
             os.write(self.write_fd, protocol.frame(protocol.pack_commands(self.commands, failure, lines, colors,
-                                                                          errors)))
+                                                                          errors, ops)))
 
     def _apply(self, state: tuple) -> None:
         """The engine's copy of the command set, as it left it after the turn (remaining amounts counted down)."""

@@ -96,6 +96,10 @@ class SandboxController:
         self.output: list[str] = []
         self._handler_exceptions = 0
         self._handler_errors: list[tuple[int, str, str]] = []
+        self.painting = False
+        """Painting is on for this bot (``set_painting``; its process learns it as each round starts)."""
+        self.paint_ops: tuple = ()
+        """What the bot painted with its last answer, while painting is on."""
         self.layers: list[str] = []
         """The confinement layers in force in the bot's process."""
         self.entropy = entropy
@@ -155,8 +159,14 @@ class SandboxController:
         self.kind = _KINDS[kind]
 
     # --- the Controller protocol --------------------------------------------------------------------------------
+    def set_painting(self, enabled: bool) -> None:
+        """Painting on or off for this bot, from the next round's start on."""
+        self.painting = bool(enabled)
+        self.paint_ops = ()
+
     def start_round(self, statics: RobotStatics, commands: Commands, status: RobotStatus) -> None:
         self._commands = commands
+        self.paint_ops = ()
         self._bullets.clear()
         self._sent.clear()
         if self._statics is None:
@@ -165,7 +175,7 @@ class SandboxController:
             _copy_files(self._data_dir, self._private)
         self._statics = statics
         self._call(pickle.dumps(("start", dataclasses.replace(statics, data_dir=self._private), _state(commands),
-                                 status)))
+                                 status, self.painting)))
 
     def think(self, status: RobotStatus, events: Sequence[Event]) -> None:
         self.begin_think(status, events)
@@ -249,12 +259,14 @@ class SandboxController:
         commands = self._commands
         assert commands is not None
         try:
-            fired, failure, lines, (count, errors) = protocol.unpack_commands(answer, commands)
+            fired, failure, lines, (count, errors), ops = protocol.unpack_commands(answer, commands)
         except protocol.ProtocolError as exc:
             _kill(self._process)
             self._gone = f"the bot's process broke the sandbox protocol ({exc}) and was stopped"
             self.failure = self._gone
             return
+        if self.painting:
+            self.paint_ops = ops
         if fired is not None:
             statics = self._statics
             assert statics is not None

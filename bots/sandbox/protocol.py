@@ -12,6 +12,7 @@ import os
 import pickle
 import struct
 
+from arena import paint
 from arena.controller import Commands
 
 MAX_MESSAGE = 1 << 18
@@ -35,7 +36,7 @@ _HEADER = struct.Struct("<I")
 _LOADED = struct.Struct("<B")
 # remaining move and turns, max velocity, max turn rate; four adjust flags and scan; which extras follow
 _COMMANDS = struct.Struct("<6d5BB")
-_HAS_FIRE, _HAS_COLORS, _HAS_FAILURE, _HAS_LINES, _HAS_ERRORS = 1, 2, 4, 8, 16
+_HAS_FIRE, _HAS_COLORS, _HAS_FAILURE, _HAS_LINES, _HAS_ERRORS, _HAS_PAINT = 1, 2, 4, 8, 16, 32
 # the bullet fired: power, assist flag and angle, the bullet's heading, x, y and id
 _FIRE = struct.Struct("<dBd3dq")
 # five colours (body, gun, radar, bullet, scan): flag, r, g, b
@@ -47,6 +48,9 @@ _ERRORS = struct.Struct("<IH")  # handler exceptions since the last answer, how 
 _ERROR_TIME = struct.Struct("<i")
 MAX_ERRORS = 100
 """Handler exceptions a child may send in full with one answer."""
+# one paint operation: its kind's code, colour (r, g, b, alpha), stroke width, how many numbers follow
+_PAINT_OP = struct.Struct("<5BfH")
+_PAINT_STRING = paint.KINDS.index("string")
 
 
 _NO_ERRORS: tuple[int, list] = (0, [])
@@ -123,16 +127,16 @@ def pack_load_failed(message: str) -> bytes:
 
 
 def pack_commands(commands: Commands, failure: str | None, lines: list[str], colors: tuple | None,
-                  errors: tuple[int, list[tuple[int, str, str]]] = (0, [])) -> bytes:
+                  errors: tuple[int, list[tuple[int, str, str]]] = (0, []), ops: tuple = ()) -> bytes:
     """The answer to a turn: the command set, then what is new, if anything: colours, failure text, console lines,
-    handler exceptions.
+    handler exceptions, paint operations (``arena.paint.PaintOp``, sent only while painting is on).
 
     ``colors`` is the robot's (body, gun, radar, bullet, scan) when they changed since the last answer; ``errors``
     the count of handler exceptions since then and the first of them as (turn, event class, exception text).
     """
     power = commands.fire_power
     extras = (_HAS_COLORS if colors is not None else 0) | (_HAS_FAILURE if failure else 0) | (
-        _HAS_LINES if lines else 0) | (_HAS_ERRORS if errors[0] else 0)
+        _HAS_LINES if lines else 0) | (_HAS_ERRORS if errors[0] else 0) | (_HAS_PAINT if ops else 0)
     if power is None:
         body = _COMMANDS.pack(
             commands.distance_remaining, commands.body_turn_remaining, commands.gun_turn_remaining,
@@ -167,6 +171,15 @@ def pack_commands(commands: Commands, failure: str | None, lines: list[str], col
         parts.append(_ERRORS.pack(min(count, 2**32 - 1), len(kept)))
         for turn, event, exception in kept:
             parts += [_ERROR_TIME.pack(turn), _text(event, 100), _text(exception, MAX_LINE)]
+    if ops:
+        ops = ops[:paint.MAX_OPS]
+        parts.append(_COUNT.pack(len(ops)))
+        for op in ops:
+            values = op.values[:2 * paint.MAX_POINTS]
+            parts += [_PAINT_OP.pack(paint.KINDS.index(op.kind), *op.color, op.stroke, len(values)),
+                      struct.pack(f"<{len(values)}d", *values)]
+            if op.kind == "string":
+                parts.append(_text(op.text, paint.MAX_TEXT))
     return b"".join(parts)
 
 
@@ -220,8 +233,10 @@ class FiredBullet:
         self.heading, self.x, self.y, self.bullet_id = heading, x, y, bullet_id
 
 
-def unpack_commands(data: bytes, commands: Commands) -> tuple[FiredBullet | None, str | None, list[str], tuple]:
-    """Copy a COMMANDS answer into ``commands``; returns (bullet fired, failure, console lines, handler errors).
+def unpack_commands(data: bytes, commands: Commands
+                    ) -> tuple[FiredBullet | None, str | None, list[str], tuple, tuple[paint.PaintOp, ...]]:
+    """Copy a COMMANDS answer into ``commands``; returns (bullet fired, failure, console lines, handler errors,
+    paint operations).
 
     The handler errors are (count, [(turn, event class, exception text), ...]), as ``pack_commands`` takes them.
     """
@@ -238,7 +253,7 @@ def unpack_commands(data: bytes, commands: Commands) -> tuple[FiredBullet | None
     if extras == 0 and len(data) == 1 + _COMMANDS.size:  # the usual turn: nothing fired, nothing new
         commands.fire_power = None
         commands.fire_assist_angle = None
-        return None, None, [], _NO_ERRORS
+        return None, None, [], _NO_ERRORS, ()
     reader = Reader(data)
     reader.pos = 1 + _COMMANDS.size
     fired = None
@@ -270,5 +285,23 @@ def unpack_commands(data: bytes, commands: Commands) -> tuple[FiredBullet | None
             raise ProtocolError(f"{kept} handler exceptions in one answer, over the limit of {MAX_ERRORS}")
         errors = (total, [(_ERROR_TIME.unpack(reader.take(_ERROR_TIME.size))[0], reader.text(100),
                            reader.text(MAX_LINE)) for _ in range(kept)])
+    ops = _unpack_paint(reader) if extras & _HAS_PAINT else ()
     reader.done()
-    return fired, failure or None, lines, errors
+    return fired, failure or None, lines, errors, ops
+
+
+def _unpack_paint(reader: Reader) -> tuple[paint.PaintOp, ...]:
+    """The paint operations of an answer, every count, kind and number checked."""
+    (count,) = _COUNT.unpack(reader.take(_COUNT.size))
+    if count > paint.MAX_OPS:
+        raise ProtocolError(f"{count} paint operations in one answer, over the limit of {paint.MAX_OPS}")
+    ops = []
+    for _ in range(count):
+        kind, r, g, b, alpha, stroke, size = _PAINT_OP.unpack(reader.take(_PAINT_OP.size))
+        if kind >= len(paint.KINDS) or size > 2 * paint.MAX_POINTS:
+            raise ProtocolError("a malformed paint operation")
+        values = struct.unpack(f"<{size}d", reader.take(8 * size))
+        text = reader.text(paint.MAX_TEXT) if kind == _PAINT_STRING else ""
+        if math.isfinite(stroke) and all(math.isfinite(v) for v in values):
+            ops.append(paint.PaintOp(paint.KINDS[kind], (r, g, b, alpha), max(0.0, stroke), values, text))
+    return tuple(ops)
