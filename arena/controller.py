@@ -35,6 +35,8 @@ class RobotKind(enum.Enum):
     """Blocking calls only; fire assist; no wall damage."""
     ADVANCED = "AdvancedRobot"
     """Setters and execute(); wall damage; no fire assist."""
+    JUNIOR = "JuniorRobot"
+    """Robocode's simplified robot: blocking calls on whole numbers, fields instead of getters; no wall damage."""
 
     @property
     def takes_wall_damage(self) -> bool:

@@ -1,7 +1,7 @@
 """The bot API in both Robocode styles, and the sample bots.
 
 Write a bot by subclassing :class:`Robot` (blocking calls), :class:`AdvancedRobot` (setters and ``execute()``) or
-:class:`RateControlRobot`; see ``docs/bot-api.md``.
+:class:`RateControlRobot`, or :class:`JuniorRobot` (Robocode's simplified robot); see ``docs/bot-api.md``.
 """
 
 from arena import _compiled
@@ -10,6 +10,7 @@ _compiled.use_fresh_sources(__name__, __path__[0])
 
 from bots import colors
 from bots.battle import create_battle, make_controllers, parse_positions
+from bots.junior import JuniorRobot
 from bots.robot import (
     AdvancedRobot,
     BotController,
@@ -23,7 +24,7 @@ from bots.robot import (
 )
 
 __all__ = [
-    "AdvancedRobot", "BotController", "Condition", "GunTurnCompleteCondition", "MoveCompleteCondition",
+    "AdvancedRobot", "BotController", "Condition", "GunTurnCompleteCondition", "JuniorRobot", "MoveCompleteCondition",
     "RadarTurnCompleteCondition", "RateControlRobot", "Robot", "TurnCompleteCondition", "colors", "create_battle",
     "make_controllers", "parse_positions",
 ]

@@ -525,6 +525,10 @@ class Robot:
         return self._graphics
 
     # --- the machinery ------------------------------------------------------------------------------------------
+    def _main(self) -> None:
+        """What the bot's greenlet runs: ``run()`` (a JuniorRobot wraps it in Robocode's loop)."""
+        self.run()
+
     def _attach(self, controller: BotController, statics: RobotStatics, commands: Commands,
                 status: RobotStatus) -> None:
         self._controller = weakref.ref(controller)
@@ -1129,7 +1133,7 @@ def _run_bot(link: weakref.ref[BotController], robot: Robot, status: RobotStatus
     try:
         robot.__init__()
         robot._events.new_turn(status)
-        robot.run()
+        robot._main()
         while True:
             robot.execute_turn()
     except _RobotStopped:

@@ -17,6 +17,7 @@ SAMPLE_BOTS: dict[str, str] = {
     "VelociRobot": "bots.samples.veloci_robot:VelociRobot",
     "Target": "bots.samples.target:Target",
     "SmoothSpinBot": "bots.samples.smooth_spin_bot:SmoothSpinBot",
+    "MyFirstJuniorRobot": "bots.samples.my_first_junior_robot:MyFirstJuniorRobot",
 }
 
 # Built-in name -> one line for `tankarena bots`.
@@ -34,6 +35,7 @@ SAMPLE_DESCRIPTIONS: dict[str, str] = {
     "VelociRobot": "RateControlRobot: drives forward and back at set rates with its gun spinning.",
     "Target": "Sits still; moves every time its energy drops by 20 (custom event).",
     "SmoothSpinBot": "SpinBot with wall smoothing: circles at v=5 and never drives into a wall.",
+    "MyFirstJuniorRobot": "JuniorRobot: a seesaw spinning its gun, turning away when hit.",
 }
 
 
