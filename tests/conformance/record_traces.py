@@ -113,6 +113,22 @@ CASES: tuple[Case, ...] = (
         "when gun heat is 0; hits on the duck.",
     ),
     Case(
+        "MyFirstJuniorRobot",
+        ("sample.MyFirstJuniorRobot", "sample.SittingDuck"),
+        (Position(300, 300, 90), Position(600, 350, 0)),
+        500,
+        "JuniorRobot blocking calls on whole numbers: ahead(100), turnGunRight(360), back(100); on a scan "
+        "turnGunTo(scannedAngle) and fire(1), which fires once the gun is cool and still (onStatus).",
+    ),
+    Case(
+        "MyFirstJuniorRobotVsFire",
+        ("sample.MyFirstJuniorRobot", "sample.Fire"),
+        (Position(300, 300, 90), Position(600, 350, 0)),
+        500,
+        "The junior sample under fire: onHitByBullet's turnAheadLeft(100, 90 - hitByBulletBearing), the curve "
+        "of JuniorRobotProxy.turnAndMove (max velocity and a turn rate set every turn).",
+    ),
+    Case(
         "SpinBotVsWalls",
         ("sample.SpinBot", "sample.Walls"),
         (Position(250, 200, 90), Position(550, 400, 0)),
