@@ -20,7 +20,7 @@ cdef class _RobotPeer:
     cdef public double x, y, box_x, box_y, heading, gun_heading, radar_heading
     cdef public double last_heading, last_gun_heading, last_radar_heading, velocity, energy, gun_heat
     cdef public bint alive, is_winner, in_collision, is_overdriving, scan, turned_radar_with_gun
-    cdef public bint energy_drained, finished
+    cdef public bint energy_drained, finished, sentry
 
 cdef class _BulletPeer:
     cdef public _RobotPeer owner, victim
@@ -41,7 +41,7 @@ cdef class Battle:
     cdef public bint round_over
     cdef public object _dead_this_turn, _uniforms, _observers
     cdef public Watchdog _watchdog
-    cdef public bint _halting, _painting
+    cdef public bint _halting, _painting, _sentries
     cdef public int _uniform_pos, _bullet_ids, _num_rounds
     cdef public double _width, _height, _gun_cooling_rate
     cdef public ArenaSpace space
@@ -66,6 +66,8 @@ cdef class Battle:
     cdef _update_movement(self, _RobotPeer robot, Commands commands)
     cdef _update_box(self, _RobotPeer robot)
     cdef _check_wall_collision(self, _RobotPeer robot, Commands commands)
+    cdef _check_sentry_outside_border(self, _RobotPeer robot, Commands commands)
+    cdef bint _in_safe_zone(self, double x, double y) except -1
     cdef _check_obstacle_collision(self, _RobotPeer robot, Commands commands, double last_x, double last_y)
     cdef _check_robot_collision(self, _RobotPeer robot, Commands commands)
     cdef _zap(self, _RobotPeer robot, double amount)

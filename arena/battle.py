@@ -95,6 +95,9 @@ class BattleSettings:
     in C code (which no in-process watchdog can interrupt) ends the process (see ``arena.watchdog``)."""
     max_turns_per_round: int | None = None
     """A safety cap on a round's length; Robocode has none (the inactivity rule ends every round)."""
+    sentry_border_size: int = rules.DEFAULT_SENTRY_BORDER_SIZE
+    """Width of the border area of sentry robots (``BorderSentry``): they start and stay in it, and their bullets
+    hurt only robots in it (Robocode's ``sentryBorderSize``)."""
     victory_lap_turns: int = rules.TURNS_AFTER_ROUND_END
     """Turns a round goes on after its end condition is met (Robocode: 150); 0 ends it at once, which saves
     training runs most of the time they would spend after a decided round."""
@@ -121,6 +124,9 @@ class BattleSettings:
                                                        and math.isfinite(self.hang_wall_timeout)):
             raise ValueError(f"the hang watchdog's wall-clock backstop must be a positive number of seconds, not "
                              f"{self.hang_wall_timeout}")
+        if not 0 < self.sentry_border_size <= min(self.width, self.height) // 2:
+            raise ValueError(f"the sentry border must be 1 to {min(self.width, self.height) // 2} pixels wide, not "
+                             f"{self.sentry_border_size}")
         if self.max_turns_per_round is not None and self.max_turns_per_round < 1:
             raise ValueError(f"a round needs at least one turn, not max_turns_per_round={self.max_turns_per_round}")
 
@@ -266,14 +272,16 @@ class _RobotPeer:
                  "gun_heading", "radar_heading", "last_heading", "last_gun_heading", "last_radar_heading",
                  "velocity", "energy", "gun_heat", "commands", "alive", "is_winner", "in_collision",
                  "is_overdriving", "scan", "turned_radar_with_gun", "scan_arc", "energy_drained", "finished",
-                 "skipped_turns", "busy_turns", "events", "state")
+                 "skipped_turns", "busy_turns", "events", "state", "sentry")
 
     def __init__(self, index: int, name: str, controller: Controller, robot_count: int) -> None:
         self.index = index
         self.name = name
         self.controller = controller
         self.kind = controller.kind
-        self.stats = RobotStatistics(name, robot_count)
+        self.sentry = bool(getattr(controller, "is_sentry", False))
+        """A sentry robot (Robocode's ``BorderSentry``): it stays in the border area and does not count to win."""
+        self.stats = RobotStatistics(name, robot_count, sentry=self.sentry)
         self.x = self.y = 0.0
         self.box_x = self.box_y = 0.0
         self.heading = self.gun_heading = self.radar_heading = 0.0
@@ -352,6 +360,7 @@ class Battle:
         self._observers: list[Callable[[TurnSnapshot], None]] = []
         self._bullet_ids = 0
         self._painting = False
+        self._sentries = any(r.sentry for r in self.robots)
 
     # --- public API ---------------------------------------------------------------------------------------------
     def set_painting(self, enabled: bool = True) -> None:
@@ -431,7 +440,7 @@ class Battle:
         self._move_robots()
         self._scan_robots()
         self._handle_dead_robots()
-        if sum(1 for r in self.robots if r.alive) <= 1:
+        if sum(1 for r in self.robots if r.alive and not r.sentry) <= 1:
             self._shutdown_turn()
         self.inactive_turn_count += 1
         cap = self.settings.max_turns_per_round
@@ -552,9 +561,23 @@ class Battle:
             robot.heading = math.radians(heading) if heading is not None else _TWO_PI * self._uniform()
             placed = self._valid_spot(robot)
         if not placed:
+            border = self.settings.sentry_border_size
             for _ in range(1000):
-                robot.x = rules.ROBOT_SIZE + self._uniform() * (width - 2 * rules.ROBOT_SIZE)
-                robot.y = rules.ROBOT_SIZE + self._uniform() * (height - 2 * rules.ROBOT_SIZE)
+                u, v = self._uniform(), self._uniform()
+                if robot.sentry:  # RobotPeer.initializeRound: on a random bar of the border area
+                    move_x, move_y = width - rules.ROBOT_SIZE, height - rules.ROBOT_SIZE
+                    if self._uniform() <= width / (width + height):
+                        robot.x = _HALF + u * move_x
+                        robot.y = _HALF + ((border - rules.ROBOT_SIZE) * (v * 2.0 - 1.0) + move_y) % move_y
+                    else:
+                        robot.y = _HALF + v * move_y
+                        robot.x = _HALF + ((border - rules.ROBOT_SIZE) * (u * 2.0 - 1.0) + move_x) % move_x
+                elif self._sentries:  # the others start in the safe zone inside the border
+                    robot.x = border + rules.ROBOT_SIZE + u * (width - 2 * border - 2 * rules.ROBOT_SIZE)
+                    robot.y = border + rules.ROBOT_SIZE + v * (height - 2 * border - 2 * rules.ROBOT_SIZE)
+                else:
+                    robot.x = rules.ROBOT_SIZE + u * (width - 2 * rules.ROBOT_SIZE)
+                    robot.y = rules.ROBOT_SIZE + v * (height - 2 * rules.ROBOT_SIZE)
                 robot.heading = _TWO_PI * self._uniform()
                 if self._valid_spot(robot):
                     break
@@ -562,7 +585,7 @@ class Battle:
         robot.box_x, robot.box_y = robot.x, robot.y
         self.space.move_tank(robot.index, robot.x, robot.y)
         robot.velocity = 0.0
-        robot.energy = rules.START_ENERGY
+        robot.energy = rules.START_ENERGY + (rules.SENTRY_EXTRA_ENERGY if robot.sentry else 0.0)
         robot.gun_heat = rules.INITIAL_GUN_HEAT
         robot.alive = True
         robot.state = "active"
@@ -594,10 +617,10 @@ class Battle:
         s = self.settings
         data_dir = None if self.data_dir is None else self.data_dir / robot.name.replace("/", "_")
         return RobotStatics(robot.name, robot.index, float(s.width), float(s.height), s.gun_cooling_rate,
-                            s.num_rounds, s.inactivity_time, len(self.robots), data_dir)
+                            s.num_rounds, s.inactivity_time, len(self.robots), data_dir, s.sentry_border_size)
 
     def _start_robot(self, robot: _RobotPeer) -> None:
-        status = self._status(robot, sum(1 for r in self.robots if r.alive))
+        status = self._status(robot, sum(1 for r in self.robots if r.alive and not r.sentry))
         self._call_controller(robot, robot.controller.start_round, (self._statics(robot), robot.commands, status),
                               True)
 
@@ -692,13 +715,18 @@ class Battle:
         bullet.hit("hit_victim")
         bullet.victim = victim
         damage = rules.bullet_damage(bullet.power)
+        if owner.sentry and (victim.sentry or self._in_safe_zone(bullet.x, bullet.y)):
+            damage = 0.0  # a sentry hurts no sentry, and no robot in the safe zone
         score = min(damage, victim.energy)
         self._update_energy(victim, -damage)
-        owner.stats.score_bullet_damage(victim.name, score)
+        if not victim.sentry:
+            owner.stats.score_bullet_damage(victim.name, score)
         if victim.energy <= 0 and victim.alive:
             self._kill(victim)
-            owner.stats.score_bullet_kill(victim.name)
-        self._update_energy(owner, rules.bullet_hit_bonus(bullet.power))
+            if not victim.sentry:
+                owner.stats.score_bullet_kill(victim.name)
+        if not victim.sentry:
+            self._update_energy(owner, rules.bullet_hit_bonus(bullet.power))
         bullet.sync()
         self._add_event(victim, HitByBulletEvent(
             time=self.time, bearing_radians=rules.normal_relative_angle_float(bullet.heading + _PI - victim.heading),
@@ -720,6 +748,8 @@ class Battle:
                     or max(ay0, ay1) < min(by0, by1) or max(by0, by1) < min(ay0, ay1)):
                 continue  # the segments' bounding boxes are apart
             if geometry.segments_intersect(ax0, ay0, ax1, ay1, bx0, by0, bx1, by1):
+                if (bullet.owner.sentry or other.owner.sentry) and self._in_safe_zone(bullet.x, bullet.y):
+                    continue  # a sentry's bullets do not meet others inside the safe zone
                 b: _BulletPeer
                 for b in (bullet, other):
                     b.hit("hit_bullet")
@@ -755,6 +785,8 @@ class Battle:
             self._update_radar_heading(robot, commands)
         self._update_movement(robot, commands)
         self._check_wall_collision(robot, commands)
+        if robot.sentry:
+            self._check_sentry_outside_border(robot, commands)
         if self.obstacles:
             self._check_obstacle_collision(robot, commands, last_x, last_y)
         self._check_robot_collision(robot, commands)
@@ -860,6 +892,61 @@ class Battle:
         robot.velocity = 0.0
         robot.state = "hit_wall"
 
+    def _in_safe_zone(self, x: float, y: float) -> bool:
+        """Inside the area the sentries' border surrounds."""
+        border = self.settings.sentry_border_size
+        return border < x < self._width - border and border < y < self._height - border
+
+    def _check_sentry_outside_border(self, robot: _RobotPeer, commands: Commands) -> None:
+        """A sentry that drove into the safe zone is stopped at its edge like at a wall
+        (``RobotPeer.checkSentryOutsideBorder``)."""
+        border = self.settings.sentry_border_size
+        half = int(_HALF)
+        min_x, min_y = border - half, border - half
+        max_x, max_y = int(self._width) - border + half, int(self._height) - border + half
+        x, y, heading = robot.x, robot.y, robot.heading
+        if not (min_x < x < max_x and min_y < y < max_y):
+            return
+        fix_x = fix_y = 0.0
+        if x - min_x <= rules.MAX_VELOCITY:
+            fix_x, angle = min_x - x, _HALF_PI - heading
+        elif max_x - x <= rules.MAX_VELOCITY:
+            fix_x, angle = max_x - x, 3 * _HALF_PI - heading
+        elif y - min_y <= rules.MAX_VELOCITY:
+            fix_y, angle = min_y - y, -heading
+        elif max_y - y <= rules.MAX_VELOCITY:
+            fix_y, angle = max_y - y, _PI - heading
+        else:
+            return
+        self._add_event(robot, HitWallEvent(time=self.time,
+                                            bearing_radians=rules.normal_relative_angle_float(angle)))
+        if fmod(heading, _HALF_PI) != 0:
+            tan_heading = tan(heading)
+            if fix_x == 0:
+                fix_x = fix_y * tan_heading
+            elif fix_y == 0:  # noqa: SIM114 - the branches mirror Robocode's, in its order
+                fix_y = fix_x / tan_heading
+            elif abs(fix_x / tan_heading) > abs(fix_y):
+                fix_y = fix_x / tan_heading
+            elif abs(fix_y * tan_heading) > abs(fix_x):
+                fix_x = fix_y * tan_heading
+        x, y = x + fix_x, y + fix_y
+        if x - min_x <= rules.MAX_VELOCITY:
+            x = float(min_x)
+        elif max_x - x <= rules.MAX_VELOCITY:
+            x = float(max_x)
+        if y - min_y <= rules.MAX_VELOCITY:
+            y = float(min_y)
+        elif max_y - y <= rules.MAX_VELOCITY:
+            y = float(max_y)
+        robot.x, robot.y = x, y
+        if robot.kind.takes_wall_damage:
+            self._set_energy(robot, robot.energy - rules.wall_hit_damage(robot.velocity), reset_inactivity=False)
+        self._update_box(robot)
+        commands.distance_remaining = 0.0
+        robot.velocity = 0.0
+        robot.state = "hit_wall"
+
     def _check_obstacle_collision(self, robot: _RobotPeer, commands: Commands, last_x: float,
                                   last_y: float) -> None:
         """An obstacle stops a robot like a wall: back to where it was, with a HitWallEvent and wall damage."""
@@ -895,12 +982,14 @@ class Battle:
             robot.y -= velocity * cos(robot.heading)
             robot.velocity = 0.0
             commands.distance_remaining = 0.0
-            robot.stats.score_ram_damage(other.name)
+            if not other.sentry:
+                robot.stats.score_ram_damage(other.name)
             self._update_energy(robot, -rules.ROBOT_HIT_DAMAGE)
             self._update_energy(other, -rules.ROBOT_HIT_DAMAGE)
             if other.energy == 0 and other.alive:
                 self._kill(other)
-                robot.stats.score_ram_kill(other.name)
+                if not other.sentry:
+                    robot.stats.score_ram_kill(other.name)
             self._add_event(robot, HitRobotEvent(time=self.time, name=self._name_for(robot, other),
                                                  bearing_radians=bearing, energy=other.energy, is_my_fault=True))
             self._add_event(other, HitRobotEvent(
@@ -954,7 +1043,8 @@ class Battle:
                 self._add_event(robot, ScannedRobotEvent(
                     time=self.time, name=self._name_for(robot, other), energy=other.energy,
                     bearing_radians=rules.normal_relative_angle_float(atan2(dx, dy) - robot.heading),
-                    distance=hypot(dx, dy), heading_radians=other.heading, velocity=other.velocity))
+                    distance=hypot(dx, dy), heading_radians=other.heading, velocity=other.velocity,
+                    is_sentry_robot=other.sentry))
 
     def _handle_dead_robots(self) -> None:
         """Step 5: placings, RobotDeathEvents and survival points for the robots that died this turn."""
@@ -962,7 +1052,7 @@ class Battle:
             return
         dead: _RobotPeer
         for dead in self._shuffled(self._dead_this_turn):
-            remaining = sum(1 for r in self.robots if r.alive and r is not dead)
+            remaining = sum(1 for r in self.robots if r.alive and r is not dead and not r.sentry)
             dead.stats.score_death(remaining, dead.is_winner)
             for robot in self._shuffled(self.robots):
                 if robot.alive:
@@ -978,7 +1068,7 @@ class Battle:
             robot: _RobotPeer
             for robot in self._shuffled(self.robots):
                 self._add_event(robot, ended)
-                if robot.alive and not robot.is_winner:
+                if robot.alive and not robot.is_winner and not robot.sentry:
                     robot.stats.score_last_survivor()
                     if robot.stats.is_active:
                         robot.stats.firsts += 1
@@ -989,7 +1079,7 @@ class Battle:
 
     def _wake_robots(self) -> None:
         """Steps 8-9: publish each robot's status and let it think (random order)."""
-        alive = sum(1 for r in self.robots if r.alive)
+        alive = sum(1 for r in self.robots if r.alive and not r.sentry)
         robot: _RobotPeer
         waiting: list[_RobotPeer] = []
         for robot in self._shuffled(self.robots):
@@ -1189,12 +1279,13 @@ class Battle:
         (a C method) cannot spell.
         """
         c = robot.commands
-        others = alive - (1 if robot.alive else 0)
+        others = alive - (1 if robot.alive and not robot.sentry else 0)
+        sentries = sum(1 for r in self.robots if r.alive and r.sentry) if self._sentries else 0
         # tuple.__new__ skips the named tuple's Python-level __new__: half the cost, once per robot per turn
         return _new_tuple(RobotStatus, (
             robot.energy, robot.x, robot.y, robot.heading, robot.gun_heading, robot.radar_heading, robot.velocity,
             c.body_turn_remaining, c.gun_turn_remaining, c.radar_turn_remaining, c.distance_remaining, robot.gun_heat,
-            others, 0, self.round_num, self._num_rounds, self.time))
+            others, sentries, self.round_num, self._num_rounds, self.time))
 
     def _notify(self) -> None:
         if self._observers:

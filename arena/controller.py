@@ -132,6 +132,8 @@ class RobotStatics:
     inactivity_time: int
     robot_count: int
     data_dir: Path | None = None
+    sentry_border_size: int = 100
+    """Width of the border area where sentry robots stay (Robocode's ``sentryBorderSize``)."""
 
 
 class Controller(Protocol):

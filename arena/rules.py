@@ -65,6 +65,10 @@ BULLET_EXPLOSION_TURNS = 17
 # --- energy and collisions --------------------------------------------------------------------------------------
 START_ENERGY = 100.0
 """Energy of an ordinary robot at the start of a round."""
+SENTRY_EXTRA_ENERGY = 400.0
+"""Energy a sentry robot (``BorderSentry``) starts with on top of ``START_ENERGY``."""
+DEFAULT_SENTRY_BORDER_SIZE = 100
+"""Width of the border area sentry robots keep to, unless the battle says otherwise (Robocode's default)."""
 ROBOT_HIT_DAMAGE = 0.6
 """Energy both robots lose in an at-fault collision."""
 ROBOT_HIT_BONUS = 1.2

@@ -33,6 +33,8 @@ class RobotStatistics:
     """False once the robot was halted for bad behaviour: it then scores nothing for the round."""
     skipped_turns: int = 0
     """Turns the robot skipped over the battle, for thinking longer than the turn time limit."""
+    sentry: bool = False
+    """A sentry robot (``BorderSentry``): no survival score, bonus or placings, and a total score of 0."""
 
     def reset_round(self) -> None:
         """Start a new round's score."""
@@ -48,12 +50,12 @@ class RobotStatistics:
 
     def score_survival(self) -> None:
         """Another robot died while this one lives."""
-        if self.is_active:
+        if self.is_active and not self.sentry:
             self.survival += rules.SURVIVAL_SCORE
 
     def score_last_survivor(self, teammates: int = 0) -> None:
         """This robot is the last one standing."""
-        if self.is_active:
+        if self.is_active and not self.sentry:
             self.last_survivor_bonus += rules.last_survivor_bonus(self.robot_count, teammates)
 
     def score_bullet_damage(self, victim: str, damage: float) -> None:
@@ -82,6 +84,8 @@ class RobotStatistics:
 
     def score_death(self, enemies_remaining: int, is_winner: bool) -> None:
         """This robot died with ``enemies_remaining`` others alive: count a 1st, 2nd or 3rd place."""
+        if self.sentry:
+            return
         if enemies_remaining == 0:
             if not is_winner:
                 self.firsts += 1
@@ -127,8 +131,8 @@ class RobotResult:
 
 def rank_results(stats: list[RobotStatistics]) -> list[RobotResult]:
     """Battle results sorted by total score, descending; tied rows share the last place of the tie."""
-    rows = sorted(stats, key=lambda s: -sum(s.totals.values()))
-    totals = [sum(s.totals.values()) for s in rows]
+    rows = sorted(stats, key=lambda s: 0.0 if s.sentry else -sum(s.totals.values()))
+    totals = [0.0 if s.sentry else sum(s.totals.values()) for s in rows]
     results = []
     for index, stat in enumerate(rows):
         place = index + 1

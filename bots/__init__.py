@@ -13,6 +13,7 @@ from bots.battle import create_battle, make_controllers, parse_positions
 from bots.junior import JuniorRobot
 from bots.robot import (
     AdvancedRobot,
+    BorderSentry,
     BotController,
     Condition,
     GunTurnCompleteCondition,
@@ -24,7 +25,7 @@ from bots.robot import (
 )
 
 __all__ = [
-    "AdvancedRobot", "BotController", "Condition", "GunTurnCompleteCondition", "JuniorRobot", "MoveCompleteCondition",
+    "AdvancedRobot", "BorderSentry", "BotController", "Condition", "GunTurnCompleteCondition", "JuniorRobot", "MoveCompleteCondition",
     "RadarTurnCompleteCondition", "RateControlRobot", "Robot", "TurnCompleteCondition", "colors", "create_battle",
     "make_controllers", "parse_positions",
 ]

@@ -503,6 +503,10 @@ class Robot:
         """Sentry robots alive."""
         return self._status.num_sentries
 
+    def get_sentry_border_size(self) -> int:
+        """Width of the border area sentry robots keep to (Robocode's ``sentryBorderSize``, 100 by default)."""
+        return self._statics.sentry_border_size
+
     def get_num_rounds(self) -> int:
         """Rounds in the battle."""
         return self._statics.num_rounds
@@ -902,6 +906,16 @@ class AdvancedRobot(Robot):
         return directory / Path(filename).name
 
 
+class BorderSentry:
+    """Robocode's ``BorderSentry``: mix it in (``class Guard(AdvancedRobot, BorderSentry)``) to make a sentry robot.
+
+    A sentry starts in the border area (``get_sentry_border_size()`` pixels along the walls) with 500 energy and
+    cannot leave it (its inner edge stops it like a wall); its bullets hurt only robots in the border area and never
+    another sentry; it scores nothing, does not count as an opponent (``get_others()``) and the round ends when one
+    ordinary robot is left. The other robots start inside the safe zone, see it as ``event.is_sentry_robot``.
+    """
+
+
 class RateControlRobot(AdvancedRobot):
     """Robocode's ``RateControlRobot``: velocity and turn rates applied at every ``execute()``."""
 
@@ -987,6 +1001,7 @@ class BotController:
         """Loads the bot's module afresh (its file or module executed again) for each battle after the first."""
         self.name = name or bot_class.__name__
         self.kind = bot_class.KIND
+        self.is_sentry = issubclass(bot_class, BorderSentry)
         self.failure: str | None = None
         self.entropy = entropy if entropy is not None else np.random.SeedSequence().entropy
         self.engine: greenlet.greenlet = greenlet.getcurrent()

@@ -18,6 +18,7 @@ SAMPLE_BOTS: dict[str, str] = {
     "Target": "bots.samples.target:Target",
     "SmoothSpinBot": "bots.samples.smooth_spin_bot:SmoothSpinBot",
     "MyFirstJuniorRobot": "bots.samples.my_first_junior_robot:MyFirstJuniorRobot",
+    "BorderGuard": "bots.samples.border_guard:BorderGuard",
 }
 
 # Built-in name -> one line for `tankarena bots`.
@@ -36,6 +37,7 @@ SAMPLE_DESCRIPTIONS: dict[str, str] = {
     "Target": "Sits still; moves every time its energy drops by 20 (custom event).",
     "SmoothSpinBot": "SpinBot with wall smoothing: circles at v=5 and never drives into a wall.",
     "MyFirstJuniorRobot": "JuniorRobot: a seesaw spinning its gun, turning away when hit.",
+    "BorderGuard": "Sentry (BorderSentry): guards the border, fires at the nearest predicted target; paints.",
 }
 
 

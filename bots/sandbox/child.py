@@ -118,7 +118,8 @@ def main(read_fd: int, write_fd: int) -> int:
     except BaseException as exc:  # noqa: BLE001 - whatever the module body does, the engine gets one line
         answer = protocol.pack_load_failed(f"error while loading {spec!r}: {type(exc).__name__}: {exc}")
     else:
-        answer = protocol.pack_loaded(_KINDS.index(bot_class.KIND), bot_class.__name__, layers)
+        answer = protocol.pack_loaded(_KINDS.index(bot_class.KIND), bot_class.__name__, layers,
+                                      issubclass(bot_class, bots.BorderSentry))
     os.write(write_fd, protocol.frame(answer))
     if answer[:1] != protocol.LOADED:
         return 1

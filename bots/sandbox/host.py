@@ -152,7 +152,7 @@ class SandboxController:
             message = reader.text(protocol.MAX_TEXT) if answer[:1] == protocol.LOAD_FAILED else "a bad answer"
             self.close()
             raise BotLoadError(message)
-        kind, self.name, self.layers = protocol.unpack_loaded(reader)
+        kind, self.name, self.layers, self.is_sentry = protocol.unpack_loaded(reader)
         if not 0 <= kind < len(_KINDS):
             self.close()
             raise BotLoadError(f"cannot load bot {spec!r}: the sandbox answered an unknown robot kind")

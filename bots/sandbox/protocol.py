@@ -116,9 +116,14 @@ def unpack_turn(message: bytes, commands: Commands) -> tuple[tuple, list, list]:
 
 
 # --- the child's side ---------------------------------------------------------------------------------------
-def pack_loaded(kind_index: int, name: str, layers: list[str]) -> bytes:
-    """The answer to a successful load: the robot's kind, its class name and the confinement layers in force."""
-    return LOADED + _LOADED.pack(kind_index) + _text(name, 200) + _text(",".join(layers), 500)
+_SENTRY_BIT = 0x80
+
+
+def pack_loaded(kind_index: int, name: str, layers: list[str], sentry: bool = False) -> bytes:
+    """The answer to a successful load: the robot's kind (its top bit: a sentry robot), its class name and the
+    confinement layers in force."""
+    return (LOADED + _LOADED.pack(kind_index | (_SENTRY_BIT if sentry else 0)) + _text(name, 200)
+            + _text(",".join(layers), 500))
 
 
 def pack_load_failed(message: str) -> bytes:
@@ -215,13 +220,13 @@ class Reader:
             raise ProtocolError("trailing bytes after an answer")
 
 
-def unpack_loaded(reader: Reader) -> tuple[int, str, list[str]]:
-    """(kind index, class name, layers) from a LOADED answer (tag already read)."""
+def unpack_loaded(reader: Reader) -> tuple[int, str, list[str], bool]:
+    """(kind index, class name, layers, sentry) from a LOADED answer (tag already read)."""
     (kind,) = _LOADED.unpack(reader.take(_LOADED.size))
     name = reader.text(200)
     layers = [layer for layer in reader.text(500).split(",") if layer]
     reader.done()
-    return kind, name, layers
+    return kind & ~_SENTRY_BIT, name, layers, bool(kind & _SENTRY_BIT)
 
 
 class FiredBullet:

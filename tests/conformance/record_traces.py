@@ -129,6 +129,15 @@ CASES: tuple[Case, ...] = (
         "of JuniorRobotProxy.turnAndMove (max velocity and a turn rate set every turn).",
     ),
     Case(
+        "BorderGuard",
+        ("samplesentry.BorderGuard", "sample.SittingDuck"),
+        (Position(50, 150, 0), Position(70, 420, 0)),
+        500,
+        "The sentry sample (BorderSentry, 500 energy) guards the west border: it drives along it towards the duck "
+        "sitting in the border area, stops at the border's inner edge, and fires power 3 at it (damage counts "
+        "in the border area only).",
+    ),
+    Case(
         "SpinBotVsWalls",
         ("sample.SpinBot", "sample.Walls"),
         (Position(250, 200, 90), Position(550, 400, 0)),
