@@ -25,7 +25,8 @@ from bots.robot import (
 )
 
 __all__ = [
-    "AdvancedRobot", "BorderSentry", "BotController", "Condition", "GunTurnCompleteCondition", "JuniorRobot", "MoveCompleteCondition",
+    "AdvancedRobot", "BorderSentry", "BotController", "Condition", "GunTurnCompleteCondition", "JuniorRobot",
+    "MoveCompleteCondition",
     "RadarTurnCompleteCondition", "RateControlRobot", "Robot", "TurnCompleteCondition", "colors", "create_battle",
     "make_controllers", "parse_positions",
 ]

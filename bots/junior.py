@@ -218,10 +218,10 @@ class JuniorRobot(Robot):
         self.gun_bearing = _rounded(normal_relative_angle(gun_heading - heading))
         self.gun_ready = status.gun_heat <= 0
         self._current_turn = event.time
-        if self._junior_fire_power > 0 and self.gun_ready and self._commands.gun_turn_remaining == 0:
-            if self._set_fire(self._junior_fire_power) is not None:
-                self.gun_ready = False
-                self._junior_fire_power = 0.0
+        if (self._junior_fire_power > 0 and self.gun_ready and self._commands.gun_turn_remaining == 0
+                and self._set_fire(self._junior_fire_power) is not None):
+            self.gun_ready = False
+            self._junior_fire_power = 0.0
         self.scanned_distance = self.scanned_angle = self.scanned_bearing = -1
         self.scanned_velocity = -99
         self.scanned_heading = self.scanned_energy = -1

@@ -58,7 +58,7 @@ def write(tmp_path: Path, name: str, text: str) -> Path:
 def test_registry_lists_every_sample_with_a_description() -> None:
     expected = {
         "SpinBot", "Walls", "Tracker", "TrackFire", "Crazy", "Fire", "RamFire", "Corners",
-        "SittingDuck", "MyFirstRobot", "VelociRobot", "Target", "SmoothSpinBot",
+        "SittingDuck", "MyFirstRobot", "VelociRobot", "Target", "SmoothSpinBot", "MyFirstJuniorRobot", "BorderGuard",
     }  # fmt: skip
     assert set(SAMPLE_BOTS) == expected
     assert set(SAMPLE_DESCRIPTIONS) == expected
