@@ -144,10 +144,11 @@ class Job:
 
 
 def sample_opponents() -> list[str]:
-    """Every sample bot, in the order ``tankarena bots`` lists them."""
-    from bots.samples import SAMPLE_BOTS
+    """The sample bots the study plays against (``bots.samples.OPPONENTS``), in the order ``tankarena bots`` lists
+    them."""
+    from bots.samples import OPPONENTS
 
-    return list(SAMPLE_BOTS)
+    return list(OPPONENTS)
 
 
 def plan(config: StudyConfig) -> list[Job]:

@@ -40,6 +40,10 @@ SAMPLE_DESCRIPTIONS: dict[str, str] = {
     "BorderGuard": "Sentry (BorderSentry): guards the border, fires at the nearest predicted target; paints.",
 }
 
+OPPONENTS: tuple[str, ...] = tuple(name for name in SAMPLE_BOTS if name not in ("MyFirstJuniorRobot", "BorderGuard"))
+"""The classic samples and SmoothSpinBot: the general opponents of the learning study. The junior and sentry
+samples joined later and stay out, so that studies compare over the years (and a sentry never wins a round)."""
+
 
 def describe(name: str) -> str:
     """The one-line description of the built-in bot `name` (exact name, as in SAMPLE_BOTS)."""
