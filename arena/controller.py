@@ -35,6 +35,8 @@ class RobotKind(enum.Enum):
     """Blocking calls only; fire assist; no wall damage."""
     ADVANCED = "AdvancedRobot"
     """Setters and execute(); wall damage; no fire assist."""
+    JUNIOR = "JuniorRobot"
+    """Robocode's simplified robot: blocking calls on whole numbers, fields instead of getters; no wall damage."""
 
     @property
     def takes_wall_damage(self) -> bool:
@@ -130,6 +132,8 @@ class RobotStatics:
     inactivity_time: int
     robot_count: int
     data_dir: Path | None = None
+    sentry_border_size: int = 100
+    """Width of the border area where sentry robots stay (Robocode's ``sentryBorderSize``)."""
 
 
 class Controller(Protocol):

@@ -17,6 +17,8 @@ SAMPLE_BOTS: dict[str, str] = {
     "VelociRobot": "bots.samples.veloci_robot:VelociRobot",
     "Target": "bots.samples.target:Target",
     "SmoothSpinBot": "bots.samples.smooth_spin_bot:SmoothSpinBot",
+    "MyFirstJuniorRobot": "bots.samples.my_first_junior_robot:MyFirstJuniorRobot",
+    "BorderGuard": "bots.samples.border_guard:BorderGuard",
 }
 
 # Built-in name -> one line for `tankarena bots`.
@@ -34,7 +36,13 @@ SAMPLE_DESCRIPTIONS: dict[str, str] = {
     "VelociRobot": "RateControlRobot: drives forward and back at set rates with its gun spinning.",
     "Target": "Sits still; moves every time its energy drops by 20 (custom event).",
     "SmoothSpinBot": "SpinBot with wall smoothing: circles at v=5 and never drives into a wall.",
+    "MyFirstJuniorRobot": "JuniorRobot: a seesaw spinning its gun, turning away when hit.",
+    "BorderGuard": "Sentry (BorderSentry): guards the border, fires at the nearest predicted target; paints.",
 }
+
+OPPONENTS: tuple[str, ...] = tuple(name for name in SAMPLE_BOTS if name not in ("MyFirstJuniorRobot", "BorderGuard"))
+"""The classic samples and SmoothSpinBot: the general opponents of the learning study. The junior and sentry
+samples joined later and stay out, so that studies compare over the years (and a sentry never wins a round)."""
 
 
 def describe(name: str) -> str:

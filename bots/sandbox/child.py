@@ -118,7 +118,8 @@ def main(read_fd: int, write_fd: int) -> int:
     except BaseException as exc:  # noqa: BLE001 - whatever the module body does, the engine gets one line
         answer = protocol.pack_load_failed(f"error while loading {spec!r}: {type(exc).__name__}: {exc}")
     else:
-        answer = protocol.pack_loaded(_KINDS.index(bot_class.KIND), bot_class.__name__, layers)
+        answer = protocol.pack_loaded(_KINDS.index(bot_class.KIND), bot_class.__name__, layers,
+                                      issubclass(bot_class, bots.BorderSentry))
     os.write(write_fd, protocol.frame(answer))
     if answer[:1] != protocol.LOADED:
         return 1
@@ -154,9 +155,10 @@ class _Player:
             failure = None
             try:
                 if op == "start":
-                    _, statics, state, status = message
+                    _, statics, state, status, painting = message
                     self.name = statics.name
                     self._apply(state)
+                    self.controller.set_painting(painting)
                     self.controller.start_round(statics, self.commands, status)
                 elif op == "think":
                     status, events, updates = protocol.unpack_turn(raw, self.commands)
@@ -182,8 +184,9 @@ class _Player:
             else:
                 self.colors = colors
             errors = self.controller.take_handler_errors()
+            ops = self.controller.paint_ops if self.controller.painting else ()
             os.write(self.write_fd, protocol.frame(protocol.pack_commands(self.commands, failure, lines, colors,
-                                                                          errors)))
+                                                                          errors, ops)))
 
     def _apply(self, state: tuple) -> None:
         """The engine's copy of the command set, as it left it after the turn (remaining amounts counted down)."""

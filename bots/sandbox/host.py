@@ -95,6 +95,10 @@ class SandboxController:
         self.output: list[str] = []
         self._handler_exceptions = 0
         self._handler_errors: list[tuple[int, str, str]] = []
+        self.painting = False
+        """Painting is on for this bot (``set_painting``; its process learns it as each round starts)."""
+        self.paint_ops: tuple = ()
+        """What the bot painted with its last answer, while painting is on."""
         self.layers: list[str] = []
         """The confinement layers in force in the bot's process."""
         self.entropy = entropy
@@ -147,7 +151,7 @@ class SandboxController:
             message = reader.text(protocol.MAX_TEXT) if answer[:1] == protocol.LOAD_FAILED else "a bad answer"
             self.close()
             raise BotLoadError(message)
-        kind, self.name, self.layers = protocol.unpack_loaded(reader)
+        kind, self.name, self.layers, self.is_sentry = protocol.unpack_loaded(reader)
         if not (self.name.isidentifier() and len(self.name) <= 100):  # it names files and rows of results
             self.close()
             raise BotLoadError(f"cannot load bot {spec!r}: its class name {self.name[:40]!r} is not a Python "
@@ -158,8 +162,14 @@ class SandboxController:
         self.kind = _KINDS[kind]
 
     # --- the Controller protocol --------------------------------------------------------------------------------
+    def set_painting(self, enabled: bool) -> None:
+        """Painting on or off for this bot, from the next round's start on."""
+        self.painting = bool(enabled)
+        self.paint_ops = ()
+
     def start_round(self, statics: RobotStatics, commands: Commands, status: RobotStatus) -> None:
         self._commands = commands
+        self.paint_ops = ()
         self._bullets.clear()
         self._sent.clear()
         if self._statics is None:
@@ -168,7 +178,7 @@ class SandboxController:
             _copy_files(self._data_dir, self._private)
         self._statics = statics
         self._call(pickle.dumps(("start", dataclasses.replace(statics, data_dir=self._private), _state(commands),
-                                 status)))
+                                 status, self.painting)))
 
     def think(self, status: RobotStatus, events: Sequence[Event]) -> None:
         self.begin_think(status, events)
@@ -252,12 +262,14 @@ class SandboxController:
         commands = self._commands
         assert commands is not None
         try:
-            fired, failure, lines, (count, errors) = protocol.unpack_commands(answer, commands)
+            fired, failure, lines, (count, errors), ops = protocol.unpack_commands(answer, commands)
         except protocol.ProtocolError as exc:
             _kill(self._process)
             self._gone = f"the bot's process broke the sandbox protocol ({exc}) and was stopped"
             self.failure = self._gone
             return
+        if self.painting:
+            self.paint_ops = ops
         if fired is not None:
             statics = self._statics
             assert statics is not None

@@ -177,7 +177,7 @@ def test_a_sample_robot_writes_its_data_files_as_in_robocode(tmp_path: Path) -> 
 def test_java_robots_join_a_tournament_and_an_environment(tmp_path: Path) -> None:
     from typer.testing import CliRunner
 
-    from arena.envs import parallel_env
+    from envs import parallel_env
     from tankarena.cli import app
 
     result = CliRunner().invoke(app, ["tournament", "java:sample.Walls", "SpinBot", "--rounds", "2",
