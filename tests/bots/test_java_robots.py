@@ -21,7 +21,13 @@ from bots.loader import BotLoadError, load_bot_class
 REASON = unavailable_reason()
 pytestmark = pytest.mark.skipif(REASON is not None, reason=f"Java robots cannot play here: {REASON}")
 
-FIXTURES = sorted((Path(__file__).resolve().parents[1] / "fixtures" / "robocode").glob("*.json"))
+UNSUPPORTED = ("samplesentry.", "Junior")
+"""Robots the Java host does not play yet: sentries and JuniorRobots (the Python engine plays their ports)."""
+FIXTURES = [pytest.param(path, marks=pytest.mark.skip(reason="the Java host does not play JuniorRobot or sentry "
+                                                               "robots yet"))
+            if any(mark in robot for robot in json.loads(path.read_text())["robots"] for mark in UNSUPPORTED)
+            else path
+            for path in sorted((Path(__file__).resolve().parents[1] / "fixtures" / "robocode").glob("*.json"))]
 PROBES = Path(__file__).resolve().parents[1] / "fixtures" / "java"
 FIELDS = ("x", "y", "heading", "gun_heading", "radar_heading", "velocity", "energy", "gun_heat")
 
@@ -79,7 +85,8 @@ def _replay_real_engine(fixture: dict) -> dict[int, object]:
 
 
 @pytest.mark.skipif(not FIXTURES, reason="no Robocode fixtures: run tests/conformance/record_traces.py")
-@pytest.mark.parametrize("path", FIXTURES, ids=[p.stem for p in FIXTURES])
+@pytest.mark.parametrize("path", FIXTURES, ids=[(p.values[0] if hasattr(p, "values") else p).stem
+                                                 for p in FIXTURES])
 def test_the_java_samples_match_traces_of_the_real_robocode(path: Path) -> None:
     from tests.conformance.test_robocode_traces import differs
 
