@@ -38,6 +38,8 @@ COMPILED = {
     # the study's robot, every turn of every training round: the macro actions, the gun and the pilot
     "arena/envs/macro.py": {"annotation_typing": False},
     "brains/pilot.py": {"annotation_typing": False},
+    # the study's opponent, every turn of every training round
+    "bots/samples/smooth_spin_bot.py": {"annotation_typing": False},
 }
 DIRECTIVES = {"language_level": 3, "binding": True, "embedsignature": True}
 MANIFEST = HERE / "arena" / "_build_manifest.json"

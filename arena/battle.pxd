@@ -12,6 +12,10 @@ from arena.watchdog cimport Watchdog
 cdef double _HALF, _PI, _TWO_PI, _HALF_PI, _NEAR_DELTA, _GUN_TURN_RATE, _RADAR_TURN_RATE, _RADAR_SCAN_RADIUS
 cdef double _BULLET_RADIUS, _INACTIVITY_ZAP
 cdef int _BULLET_EXPLOSION_TURNS, _MAX_EVENT_QUEUE
+cdef tuple _SCANNED_FIELDS
+
+@cython.locals(setters=tuple, i=Py_ssize_t)
+cdef _scanned_event(tuple values)
 
 cdef class _RobotPeer:
     cdef public int index, skipped_turns, busy_turns
@@ -39,7 +43,7 @@ cdef class Battle:
     cdef public long long total_turns  # a training run can pass 2**31 turns
     cdef public double inactivity_energy
     cdef public bint round_over
-    cdef public object _dead_this_turn, _uniforms, _observers
+    cdef public object _dead_this_turn, _uniforms, _observers, _turn_time_limit
     cdef public Watchdog _watchdog
     cdef public bint _halting
     cdef public int _uniform_pos, _bullet_ids, _num_rounds

@@ -10,7 +10,7 @@ from __future__ import annotations
 import math
 import traceback
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, fields
 from math import atan2, cos, fmod, hypot, isnan, sin, tan
 from pathlib import Path
 
@@ -59,6 +59,19 @@ _INACTIVITY_ZAP = rules.INACTIVITY_ZAP
 _BULLET_EXPLOSION_TURNS = rules.BULLET_EXPLOSION_TURNS
 _MAX_EVENT_QUEUE = rules.MAX_EVENT_QUEUE
 _new_tuple = tuple.__new__
+_new_object = object.__new__
+_SCANNED_FIELDS = tuple(getattr(ScannedRobotEvent, f.name).__set__ for f in fields(ScannedRobotEvent))
+"""The slot setters of ScannedRobotEvent's fields, in order: :func:`_scanned_event` fills them directly."""
+
+
+def _scanned_event(values: tuple) -> ScannedRobotEvent:
+    """A ScannedRobotEvent of every field's value in order, made without the frozen dataclass's keyword
+    ``__init__`` (a fifth of its cost, for the event every locked radar sends every turn); equal to one made by it."""
+    event = _new_object(ScannedRobotEvent)
+    setters = _SCANNED_FIELDS
+    for i in range(len(setters)):
+        setters[i](event, values[i])
+    return event
 _TRACEBACK_FRAMES = 30
 """Innermost frames kept of a bot's traceback (a runaway recursion has millions)."""
 
@@ -314,6 +327,7 @@ class Battle:
         self._width, self._height = float(settings.width), float(settings.height)
         self._gun_cooling_rate = settings.gun_cooling_rate
         self._num_rounds = settings.num_rounds
+        self._turn_time_limit = settings.turn_time_limit
         self.seed = seed
         self.rng = np.random.default_rng(seed)
         self.positions = list(positions) if positions else []
@@ -433,7 +447,7 @@ class Battle:
                 close = getattr(robot.controller, "close", None)
                 if close is None:
                     continue
-                self._watchdog.start()
+                self._watchdog.start("", False)
                 try:
                     close()
                 except BaseException as exc:  # noqa: BLE001 - one bot's last words must not keep the others running
@@ -920,10 +934,10 @@ class Battle:
                                      other.box_y) and not (
                     self.obstacles and self.space.segment_hits_obstacle(robot.x, robot.y, other.x, other.y)):
                 dx, dy = other.x - robot.x, other.y - robot.y
-                self._add_event(robot, ScannedRobotEvent(
-                    time=self.time, name=self._name_for(robot, other), energy=other.energy,
-                    bearing_radians=rules.normal_relative_angle_float(atan2(dx, dy) - robot.heading),
-                    distance=hypot(dx, dy), heading_radians=other.heading, velocity=other.velocity))
+                self._add_event(robot, _scanned_event((
+                    self.time, self._name_for(robot, other), other.energy,
+                    rules.normal_relative_angle_float(atan2(dx, dy) - robot.heading), hypot(dx, dy), other.heading,
+                    other.velocity, False)))
 
     def _handle_dead_robots(self) -> None:
         """Step 5: placings, RobotDeathEvents and survival points for the robots that died this turn."""
@@ -997,7 +1011,7 @@ class Battle:
         controller = robot.controller
         watchdog = self._watchdog
         hung: str | None = None
-        watchdog.start(robot.name)
+        watchdog.start(robot.name, self._turn_time_limit is not None)  # untimed: two clock reads fewer
         try:
             try:
                 call(*args)
@@ -1019,7 +1033,7 @@ class Battle:
         if controller.failure is not None:
             self._disable(robot, controller.failure)
             return
-        limit = self.settings.turn_time_limit
+        limit = self._turn_time_limit
         if limit is not None:
             reported = getattr(controller, "turn_cpu_time", None)
             if reported is not None:
@@ -1055,7 +1069,7 @@ class Battle:
         events = robot.events
         robot.events = []
         watchdog = self._watchdog
-        watchdog.start(robot.name)
+        watchdog.start(robot.name, False)
         try:
             try:
                 robot.controller.round_over(events)

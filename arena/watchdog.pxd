@@ -5,7 +5,7 @@ cdef class Watchdog:
     cdef public object tripped, name, _thread_id, _clock, _gate, _previous_poke, _saved_trace
     cdef public int _depth, _fired, _recursion_limit
     cdef public long long _generation
-    cdef public bint _running, _poke_installed, _traced
+    cdef public bint _running, _poke_installed, _traced, _timed
 
-    cpdef double start(self, str name=*) except? -1
+    cpdef double start(self, str name=*, bint timed=*) except? -1
     cpdef double stop(self) except? -1

@@ -115,6 +115,7 @@ class Watchdog:
         self._fired_at = 0.0
         self._awake = 0.0
         self._cpu_start = 0.0
+        self._timed = True
         self._poke_installed = False
         self._previous_poke: object = None
         self._saved_trace: object = None
@@ -145,23 +146,30 @@ class Watchdog:
         if sys.getrecursionlimit() != self._recursion_limit:
             sys.setrecursionlimit(self._recursion_limit)  # a bot's setrecursionlimit ends with its battle
 
-    def start(self, name: str = "") -> float:
-        """Bot ``name`` starts running; returns the battle thread's CPU time (``time.thread_time``)."""
+    def start(self, name: str = "", timed: bool = True) -> float:
+        """Bot ``name`` starts running; returns the battle thread's CPU time (``time.thread_time``).
+
+        ``timed=False`` when the caller does not need the call's CPU time from :meth:`stop` (no turn time limit):
+        the watchdog thread then takes the call's starting CPU time at its first look, which saves two clock
+        reads (system calls) per call but lets a hung call run up to one ``period`` of CPU time past
+        ``timeout``. Returns 0 then.
+        """
         self.name = name
         self._generation += 1
         self._fired = 0
         self.tripped = None
         self._awake = 0.0
-        self._cpu_start = started = _thread_time()
+        self._timed = timed
+        self._cpu_start = started = _thread_time() if timed else -1.0
         self._running = True
         return started
 
     def stop(self) -> float:
-        """The bot has handed back control; returns the CPU seconds it used since :meth:`start`."""
+        """The bot has handed back control; returns the CPU seconds it used since :meth:`start` (0 if untimed)."""
         self._gate.acquire()  # the watchdog thread raises only while it holds the gate and the bot runs
         self._running = False
         self._gate.release()
-        used = _thread_time() - self._cpu_start
+        used = _thread_time() - self._cpu_start if self._timed else 0.0
         if self._fired:
             self._settle()
         return used
@@ -203,7 +211,13 @@ class Watchdog:
                 self._fire(generation, now, None)
             return
         clock = self._clock
-        used = self._awake if clock is None else time.clock_gettime(clock) - self._cpu_start  # type: ignore[arg-type]
+        if clock is None:
+            used = self._awake
+        else:
+            now_cpu = time.clock_gettime(clock)  # type: ignore[arg-type]
+            if self._cpu_start < 0:  # an untimed call, first seen now: it starts counting here
+                self._cpu_start = now_cpu
+            used = now_cpu - self._cpu_start
         if used > self.timeout:
             reason = f"used more than {self.timeout:g} s of CPU time in one turn"
         elif self._awake > self.wall_timeout:

@@ -184,20 +184,23 @@ class Pilot:
     def _take_events(self, status: RobotStatus, events: Sequence[Event]) -> None:
         if not events:
             return
-        decided = False
+        decided = rewarded = False
         for event in events:
             kind = type(event)
             if kind is ScannedRobotEvent:
                 self.enemy = macro.track_enemy(self.enemy, status.x, status.y, status.heading_radians,
                                                event.bearing_radians, event.distance, event.heading_radians,
                                                event.velocity, event.energy, event.time)
-            elif kind is WinEvent:
+                continue
+            rewarded = True  # a turn of nothing but scans (most turns) earns no event reward
+            if kind is WinEvent:
                 self.stats.won = decided = True
             elif kind is DeathEvent:
                 decided = True
-        reward = event_reward(self.settings.rewards, events)
-        self.pending_reward += reward
-        self.stats.reward += reward
+        if rewarded:
+            reward = event_reward(self.settings.rewards, events)
+            self.pending_reward += reward
+            self.stats.reward += reward
         if decided:
             self._end()
 

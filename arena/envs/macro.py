@@ -46,6 +46,7 @@ _HALF = rules.ROBOT_HALF_SIZE
 _SIZE = rules.ROBOT_SIZE
 _PI = math.pi
 _MIN_POWER = rules.MIN_BULLET_POWER
+_new_tuple = tuple.__new__  # a named tuple without its Python-level __new__: made every turn of every round
 
 
 class Action(enum.IntEnum):
@@ -154,8 +155,8 @@ def track_enemy(previous: EnemyTrack | None, x: float, y: float, heading: float,
     turn_rate = 0.0
     if previous is not None and 0 < time - previous.time <= 3:
         turn_rate = rules.normal_relative_angle_float(enemy_heading - previous.heading) / (time - previous.time)
-    return EnemyTrack(x + distance * math.sin(absolute), y + distance * math.cos(absolute), enemy_heading,
-                      enemy_velocity, enemy_energy, time, turn_rate)
+    return _new_tuple(EnemyTrack, (x + distance * math.sin(absolute), y + distance * math.cos(absolute),
+                                   enemy_heading, enemy_velocity, enemy_energy, time, turn_rate))
 
 
 def bearing_to(x: float, y: float, target_x: float, target_y: float) -> float:
@@ -237,14 +238,14 @@ def orders(action: int, x: float, y: float, heading: float, gun_heading: float, 
     """
     if enemy is None:
         body_turn, distance = steer(action, x, y, heading, width / 2, height / 2)
-        return Orders(distance, body_turn, 0.0, _TWO_PI, None)
+        return _new_tuple(Orders, (distance, body_turn, 0.0, _TWO_PI, None))
     body_turn, distance = steer(action, x, y, heading, enemy.x, enemy.y)
     power = rule.power(math.hypot(enemy.x - x, enemy.y - y), energy)
     gun_target = aim(x, y, enemy, power, time, width, height, rule.aim)
     fire = (power > 0 and gun_heat == 0 and time - enemy.time <= rule.max_scan_age
             and on_target(x, y, gun_heading, gun_target, enemy, rule.aim_tolerance))
-    return Orders(distance, body_turn, rules.normal_relative_angle_float(gun_target - gun_heading),
-                  radar_turn(x, y, radar_heading, enemy, time), power if fire else None)
+    return _new_tuple(Orders, (distance, body_turn, rules.normal_relative_angle_float(gun_target - gun_heading),
+                               radar_turn(x, y, radar_heading, enemy, time), power if fire else None))
 
 
 def study_state(x: float, y: float, enemy_x: float, enemy_y: float, width: float,

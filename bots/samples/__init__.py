@@ -2,6 +2,10 @@
 
 from __future__ import annotations
 
+from arena import _compiled
+
+_compiled.use_fresh_sources(__name__, __path__[0])
+
 # Built-in name -> "module:Class" (what `bots.loader.load_bot_class` accepts).
 SAMPLE_BOTS: dict[str, str] = {
     "SpinBot": "bots.samples.spin_bot:SpinBot",

@@ -108,6 +108,7 @@ def test_every_module_that_was_built_is_the_one_that_runs():
     import arena
     import arena.envs  # noqa: F401 - loads the environments' modules
     import bots  # noqa: F401 - loads bots.robot
+    import bots.samples.smooth_spin_bot  # noqa: F401 - the study's opponent, compiled
 
     suffixes = tuple(importlib.machinery.EXTENSION_SUFFIXES)
     built = sorted(".".join(path.relative_to(ROOT).with_name(path.name.split(".")[0]).parts)
