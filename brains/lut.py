@@ -94,31 +94,36 @@ class LookupTableBrain:
 
     def act(self, state: np.ndarray, explore: bool = False) -> int:
         """Greedy action (first best on ties), or epsilon-greedy with random tie-breaks when ``explore``."""
-        row = self.q[self.layout.index(state)]
+        values = self.q[self.layout.index(state)].tolist()  # Python floats: a 4-value row is cheaper as a list
         if not explore:
-            return int(np.argmax(row))
+            return values.index(max(values))
         if self.rng.random() < self.epsilon:
             return int(self.rng.integers(self.n_actions))
-        best = np.flatnonzero(row == row.max())
-        return int(best[0] if len(best) == 1 else self.rng.choice(best))
+        top = max(values)
+        best = [action for action, value in enumerate(values) if value == top]
+        return best[0] if len(best) == 1 else int(self.rng.choice(best))
 
     def learn(self, transition: Transition) -> float:
         """One Q-learning or SARSA update; returns the TD error before the update."""
+        # Python floats and ints throughout: the same IEEE arithmetic as numpy's scalars, at a fraction of the cost
         s = self.layout.index(transition.state)
         a = transition.action
+        settings = self.settings
         target = transition.reward
         if not transition.done:
-            row = self.q[self.layout.index(transition.next_state)]
-            if self.settings.algorithm == "sarsa" and transition.next_action is not None:
-                target += self.settings.discount * row[transition.next_action]
+            row = self.q[self.layout.index(transition.next_state)].tolist()
+            if settings.algorithm == "sarsa" and transition.next_action is not None:
+                target += settings.discount * row[transition.next_action]
             else:
-                target += self.settings.discount * row.max()
-        error = float(target - self.q[s, a])
-        self.visits[s, a] += 1
-        step = self.settings.learning_rate
-        if self.settings.average_first_visits:
-            step = max(step, 1.0 / self.visits[s, a])
-        self.q[s, a] += step * error
+                target += settings.discount * max(row)
+        value = self.q.item(s, a)
+        error = float(target - value)
+        visits = self.visits.item(s, a) + 1
+        self.visits[s, a] = visits
+        step = settings.learning_rate
+        if settings.average_first_visits:
+            step = max(step, 1.0 / visits)
+        self.q[s, a] = value + step * error
         return error
 
     @property

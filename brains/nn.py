@@ -319,6 +319,9 @@ class QNetworkBrain:
         self.pretraining: dict = {}
         """What pretraining reported (cross-validation table, chosen setting), kept in the file."""
         self._centres = layout.centres()
+        self._low = np.array([f.low for f in layout.features])
+        self._width = np.array([f.width for f in layout.features])
+        """:meth:`StateLayout.scaled`'s offsets and bin widths, kept: the network encodes states every decision."""
         self.twin = NumpyTwin(self.net, self.settings.activation) if NumpyTwin.supports(self.settings) else None
         """The numpy twin that plays and learns online (None: torch does, for Adam and ``net-per-action``)."""
 
@@ -334,7 +337,7 @@ class QNetworkBrain:
         states = np.atleast_2d(np.asarray(states, dtype=np.float64))
         if self.settings.quantised_inputs:
             states = self._centres[[self.layout.index(s) for s in states]]
-        return self.layout.scaled(states).astype(np.float32)
+        return ((states - self._low) / self._width).astype(np.float32)  # StateLayout.scaled, its arrays kept
 
     # --- playing and learning ------------------------------------------------------------------------------
     def q_values(self, state: np.ndarray) -> np.ndarray:
