@@ -3,7 +3,7 @@
 # become extension types with C fields, the per-turn parts C methods, and the macro actions C calls.
 
 from arena.controller cimport Commands
-from arena.envs cimport macro
+from envs cimport macro
 
 cdef class Pilot:
     cdef public object brain, settings, tracked_pair, visited, stats, enemy, action, state, last_status

@@ -107,9 +107,9 @@ def test_every_module_that_was_built_is_the_one_that_runs():
 
     import arena
     import bots  # noqa: F401 - loads bots.robot
+    import bots.samples.smooth_spin_bot  # noqa: F401 - the study's opponent, compiled
     import brains.pilot  # noqa: F401
     import envs  # noqa: F401 - loads the environments' modules
-    import bots.samples.smooth_spin_bot  # noqa: F401 - the study's opponent, compiled
 
     suffixes = tuple(importlib.machinery.EXTENSION_SUFFIXES)
     built = sorted(".".join(path.relative_to(ROOT).with_name(path.name.split(".")[0]).parts)
