@@ -97,7 +97,7 @@ def _plots(histories: Sequence[LearnerHistory], directory: Path) -> list[tuple[s
                lambda ax: [ax.plot(np.arange(1, len(h.metrics["reward"]) + 1), np.cumsum(h.metrics["reward"]),
                                    label=h.label) for h in trained])
         def win_rate(ax) -> None:  # noqa: ANN001 - matplotlib Axes
-            from tournaments.stats import wilson_interval
+            from brains.stats import wilson_interval
 
             for h in trained:
                 x, rates = _blocks(h.metrics["won"])

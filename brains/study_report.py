@@ -18,8 +18,8 @@ import numpy as np
 
 from brains.baselines import BASELINES
 from brains.report import read_metrics
+from brains.stats import wilson_interval
 from brains.study import StudyConfig, load_results, sample_opponents, study_seconds
-from tournaments.stats import wilson_interval
 
 LEARNERS = {"lut": "LUT (last)", "lut_best": "LUT (best checkpoint)", "nn_pretrained": "NN pretrained",
             "nn_refined": "NN refined (last)", "nn_best": "NN refined (best checkpoint)"}

@@ -72,7 +72,7 @@ def upward_imports(path: Path, package: str) -> list[tuple[str, int, str]]:
     return found
 
 
-@pytest.mark.parametrize("package", ["arena", "bots", "envs"])
+@pytest.mark.parametrize("package", ["arena", "bots", "envs", "brains", "tournaments"])
 def test_no_module_imports_a_layer_above_its_own(package: str) -> None:
     found = [hit for path in source_files(package) for hit in upward_imports(path, package)]
     assert not found, f"{package} must not import {', '.join(above(package))}: {found}"
