@@ -253,8 +253,9 @@ def test_a_module_spec_is_executed_afresh_each_time(tmp_path: Path, monkeypatch:
 
 def test_a_module_body_that_never_ends_is_a_load_error(tmp_path: Path) -> None:
     path = write(tmp_path, "forever.py", "from bots import Robot\n\nwhile True:\n    pass\n")
-    with pytest.raises(BotLoadError, match=r"'.*forever\.py' did not finish loading: its module body used more "
-                                           r"than 0\.2 s of CPU time"):
+    # 0.2 s of CPU, or (on a machine too busy to give it that) the 0.6-s wall-clock backstop, whichever comes first
+    with pytest.raises(BotLoadError, match=r"'.*forever\.py' did not finish loading: its module body (used more "
+                                           r"than 0\.2 s of CPU time|ran for more than 0\.6 s of wall-clock)"):
         load_bot_class(str(path), time_limit=0.2)
 
 
