@@ -24,7 +24,8 @@ cdef class _RobotPeer:
     cdef public double x, y, box_x, box_y, heading, gun_heading, radar_heading
     cdef public double last_heading, last_gun_heading, last_radar_heading, velocity, energy, gun_heat
     cdef public bint alive, is_winner, in_collision, is_overdriving, scan, turned_radar_with_gun
-    cdef public bint energy_drained, finished, sentry
+    cdef public bint energy_drained, finished, sentry, droid, leader
+    cdef public object team, teammates
 
 cdef class _BulletPeer:
     cdef public _RobotPeer owner, victim
@@ -38,7 +39,7 @@ cdef class _BulletPeer:
 
 cdef class Battle:
     cdef public object settings, seed, rng, positions, data_dir, robots, obstacles, bullets
-    cdef public object results, round_results, faults, errors, handler_exceptions
+    cdef public object results, round_results, faults, errors, handler_exceptions, teams
     cdef public int round_num, time, end_timer, inactive_turn_count
     cdef public long long total_turns  # a training run can pass 2**31 turns
     cdef public double inactivity_energy
@@ -77,6 +78,8 @@ cdef class Battle:
     cdef _zap(self, _RobotPeer robot, double amount)
     cdef _scan_robots(self)
     cdef _scan(self, _RobotPeer robot)
+    cdef _dispatch_messages(self, _RobotPeer robot)
+    cdef int _contestants_alive(self, team) except -1
     cdef _handle_dead_robots(self)
     cdef _shutdown_turn(self)
     cdef _wake_robots(self)

@@ -30,6 +30,7 @@ from arena.events import (
     HitByBulletEvent,
     HitRobotEvent,
     HitWallEvent,
+    MessageEvent,
     RobotDeathEvent,
     RobotStatus,
     RoundEndedEvent,
@@ -39,7 +40,14 @@ from arena.events import (
 )
 from arena.geometry import ArenaSpace
 from arena.interrupts import user_interrupted, watching_for_interrupts
-from arena.scoring import RobotResult, RobotStatistics, rank_results, results_table, skipped_turns_line
+from arena.scoring import (
+    RobotResult,
+    RobotStatistics,
+    rank_results,
+    results_table,
+    skipped_turns_line,
+    team_statistics,
+)
 from arena.snapshot import BulletSnapshot, RobotSnapshot, TurnSnapshot
 from arena.watchdog import BotTimeout, Watchdog
 
@@ -185,7 +193,7 @@ class RoundResult:
     round: int
     turns: int
     winner: str | None
-    """The last survivor, or None if the last robots died together."""
+    """The last survivor (in a team battle, the last team standing), or None if the last robots died together."""
     scores: dict[str, float]
     """Each robot's score in this round."""
 
@@ -203,6 +211,11 @@ class BattleResults:
     """The first ``MAX_KEPT_HANDLER_ERRORS`` handler exceptions of each bot."""
     handler_exceptions: dict[str, int] = field(default_factory=dict)
     """Each bot's count of handler exceptions (bots that raised none are left out)."""
+    teams: dict[str, list[str]] = field(default_factory=dict)
+    """In a team battle, each team's members by name (its leader first); ``robots`` then has one row per team
+    (its members' scores summed, as Robocode's results do) and per robot in no team."""
+    members: list[RobotResult] = field(default_factory=list)
+    """In a team battle, one row per robot, ranked among all robots (the rows Robocode's results do not show)."""
 
     @property
     def total_turns(self) -> int:
@@ -231,7 +244,7 @@ class BattleResults:
                         "detail": f.detail} for f in self.faults],
             "errors": [{"round": e.round, "time": e.time, "name": e.name, "event": e.event,
                         "exception": e.exception} for e in self.errors],
-        }
+        } | ({"teams": self.teams, "members": [r.to_dict() for r in self.members]} if self.teams else {})
 
 
 class _BulletPeer:
@@ -285,7 +298,7 @@ class _RobotPeer:
                  "gun_heading", "radar_heading", "last_heading", "last_gun_heading", "last_radar_heading",
                  "velocity", "energy", "gun_heat", "commands", "alive", "is_winner", "in_collision",
                  "is_overdriving", "scan", "turned_radar_with_gun", "scan_arc", "energy_drained", "finished",
-                 "skipped_turns", "busy_turns", "events", "state", "sentry")
+                 "skipped_turns", "busy_turns", "events", "state", "sentry", "droid", "team", "teammates", "leader")
 
     def __init__(self, index: int, name: str, controller: Controller, robot_count: int) -> None:
         self.index = index
@@ -295,6 +308,13 @@ class _RobotPeer:
         self.sentry = bool(getattr(controller, "is_sentry", False))
         """A sentry robot (Robocode's ``BorderSentry``): it stays in the border area and does not count to win."""
         self.stats = RobotStatistics(name, robot_count, sentry=self.sentry)
+        self.droid = bool(getattr(controller, "is_droid", False))
+        """A droid (Robocode's ``Droid``): 20 energy more, and no radar."""
+        self.team: str | None = None
+        """The robot's team (Robocode's indexed team name, 'MyFirstTeam (1)'), or None."""
+        self.teammates: tuple[str, ...] = ()
+        self.leader = False
+        """The first member of its team: 100 energy more; its death costs each living teammate 30."""
         self.x = self.y = 0.0
         self.box_x = self.box_y = 0.0
         self.heading = self.gun_heading = self.radar_heading = 0.0
@@ -328,7 +348,8 @@ class Battle:
     def __init__(self, settings: BattleSettings, controllers: Sequence[Controller], seed: int | None = None,
                  positions: Sequence[InitialPosition | None] | None = None,
                  data_dir: Path | None = None,
-                 obstacles: Sequence[Sequence[tuple[float, float]]] | None = None) -> None:
+                 obstacles: Sequence[Sequence[tuple[float, float]]] | None = None,
+                 teams: Sequence[str | None] | None = None) -> None:
         if not controllers:
             raise ValueError("a battle needs at least one robot")
         self.settings = settings
@@ -344,6 +365,7 @@ class Battle:
         names = _unique_names([c.name for c in controllers])
         count = len(controllers)
         self.robots = [_RobotPeer(i, names[i], c, count) for i, c in enumerate(controllers)]
+        self.teams = self._form_teams(list(teams) if teams else [])
         self.space = ArenaSpace(settings.width, settings.height)
         for _ in self.robots:
             self.space.add_tank(-100.0, -100.0)
@@ -454,7 +476,8 @@ class Battle:
         self._move_robots()
         self._scan_robots()
         self._handle_dead_robots()
-        if sum(1 for r in self.robots if r.alive and not r.sentry) <= 1:
+        if (self._contestants_alive(None) if self.teams else
+                sum(1 for r in self.robots if r.alive and not r.sentry)) <= 1:
             self._shutdown_turn()
         self.inactive_turn_count += 1
         cap = self.settings.max_turns_per_round
@@ -496,9 +519,21 @@ class Battle:
 
     def finish(self) -> BattleResults:
         """The battle's results (after the last round)."""
-        self.results = BattleResults(self.settings, self.seed, rank_results([r.stats for r in self.robots]),
-                                     list(self.round_results), list(self.faults), list(self.errors),
-                                     dict(self.handler_exceptions))
+        robot_rows = rank_results([r.stats for r in self.robots])
+        if self.teams:  # Robocode's contestants: each team where its first robot stands, and the robots in none
+            stats = {r.name: r.stats for r in self.robots}
+            contestants = []
+            for robot in self.robots:
+                if robot.team is None:
+                    contestants.append(robot.stats)
+                elif robot.leader:
+                    contestants.append(team_statistics(robot.team, [stats[n] for n in self.teams[robot.team]]))
+            rows, members = rank_results(contestants), robot_rows
+        else:
+            rows, members = robot_rows, []
+        self.results = BattleResults(self.settings, self.seed, rows, list(self.round_results), list(self.faults),
+                                     list(self.errors), dict(self.handler_exceptions),
+                                     {team: list(names) for team, names in self.teams.items()}, members)
         for robot in self.robots:
             close = getattr(robot.controller, "close", None)
             if close is not None:
@@ -534,6 +569,40 @@ class Battle:
     def names(self) -> list[str]:
         """The robots' names in battle order (duplicates numbered as Robocode does)."""
         return [r.name for r in self.robots]
+
+    def _form_teams(self, team_names: list[str | None]) -> dict[str, list[str]]:
+        """Put the robots in their teams (``team_names``: one per robot, None for none), named and led as in
+        Robocode: 'Name (k)' for the k-th team, its first robot the leader. Returns each team's members."""
+        if team_names and len(team_names) != len(self.robots):
+            raise ValueError(f"{len(team_names)} team names for {len(self.robots)} robots: give one per robot "
+                             f"(None for a robot in no team)")
+        order = list(dict.fromkeys(t for t in team_names if t is not None))
+        labels = {team: f"{team} ({i + 1})" for i, team in enumerate(order)}
+        members: dict[str, list[str]] = {label: [] for label in labels.values()}
+        robot: _RobotPeer
+        for robot, team in zip(self.robots, team_names, strict=False):
+            if team is not None:
+                robot.team = labels[team]
+                members[robot.team].append(robot.name)
+        for robot in self.robots:
+            if robot.team is not None:
+                names = members[robot.team]
+                robot.leader = names[0] == robot.name
+                robot.teammates = tuple(n for n in names if n != robot.name)
+        return members
+
+    def _contestants_alive(self, team: str | None) -> int:
+        """Robocode's active contestants: robots in no team and teams (but ``team``) with a robot alive."""
+        teams = set()
+        count = 0
+        robot: _RobotPeer
+        for robot in self.robots:
+            if robot.alive and not robot.sentry:
+                if robot.team is None:
+                    count += 1
+                elif robot.team != team:
+                    teams.add(robot.team)
+        return count + len(teams)
 
     # --- randomness ---------------------------------------------------------------------------------------------
     def _uniform(self) -> float:
@@ -599,7 +668,9 @@ class Battle:
         robot.box_x, robot.box_y = robot.x, robot.y
         self.space.move_tank(robot.index, robot.x, robot.y)
         robot.velocity = 0.0
-        robot.energy = rules.START_ENERGY + (rules.SENTRY_EXTRA_ENERGY if robot.sentry else 0.0)
+        robot.energy = (rules.START_ENERGY + (rules.SENTRY_EXTRA_ENERGY if robot.sentry else 0.0)
+                        + (rules.LEADER_EXTRA_ENERGY if robot.leader else 0.0)
+                        + (rules.DROID_EXTRA_ENERGY if robot.droid else 0.0))
         robot.gun_heat = rules.INITIAL_GUN_HEAT
         robot.alive = True
         robot.state = "active"
@@ -631,7 +702,8 @@ class Battle:
         s = self.settings
         data_dir = None if self.data_dir is None else self.data_dir / robot.name.replace("/", "_")
         return RobotStatics(robot.name, robot.index, float(s.width), float(s.height), s.gun_cooling_rate,
-                            s.num_rounds, s.inactivity_time, len(self.robots), data_dir, s.sentry_border_size)
+                            s.num_rounds, s.inactivity_time, len(self.robots), data_dir, s.sentry_border_size,
+                            robot.team, robot.teammates if robot.team is not None else None)
 
     def _start_robot(self, robot: _RobotPeer) -> None:
         status = self._status(robot, sum(1 for r in self.robots if r.alive and not r.sentry))
@@ -733,11 +805,12 @@ class Battle:
             damage = 0.0  # a sentry hurts no sentry, and no robot in the safe zone
         score = min(damage, victim.energy)
         self._update_energy(victim, -damage)
-        if not victim.sentry:
+        scored = not victim.sentry and (owner.team is None or owner.team != victim.team)  # no score for team fire
+        if scored:
             owner.stats.score_bullet_damage(victim.name, score)
         if victim.energy <= 0 and victim.alive:
             self._kill(victim)
-            if not victim.sentry:
+            if scored:
                 owner.stats.score_bullet_kill(victim.name)
         if not victim.sentry:
             self._update_energy(owner, rules.bullet_hit_bonus(bullet.power))
@@ -996,13 +1069,14 @@ class Battle:
             robot.y -= velocity * cos(robot.heading)
             robot.velocity = 0.0
             commands.distance_remaining = 0.0
-            if not other.sentry:
+            scored = not other.sentry and (robot.team is None or robot.team != other.team)  # no score for team fire
+            if scored:
                 robot.stats.score_ram_damage(other.name)
             self._update_energy(robot, -rules.ROBOT_HIT_DAMAGE)
             self._update_energy(other, -rules.ROBOT_HIT_DAMAGE)
             if other.energy == 0 and other.alive:
                 self._kill(other)
-                if not other.sentry:
+                if scored:
                     robot.stats.score_ram_kill(other.name)
             self._add_event(robot, HitRobotEvent(time=self.time, name=self._name_for(robot, other),
                                                  bearing_radians=bearing, energy=other.energy, is_my_fault=True))
@@ -1030,13 +1104,33 @@ class Battle:
             if not robot.alive:
                 continue
             robot.turned_radar_with_gun = False
-            if robot.scan:
+            if robot.scan and not robot.droid:  # a droid has no radar
                 self._scan(robot)
                 robot.turned_radar_with_gun = (robot.last_gun_heading == robot.last_radar_heading
                                                and robot.gun_heading == robot.radar_heading)
                 robot.scan = False
             else:
+                robot.scan = False
                 robot.scan_arc = (robot.radar_heading, 0.0)
+            if robot.team is not None:
+                self._dispatch_messages(robot)
+
+    def _dispatch_messages(self, robot: _RobotPeer) -> None:
+        """Step 4c, after the robot's scan: the messages it sent with its last commands reach its living
+        teammates, each as a MessageEvent of this turn (Robocode's ``checkDispatchToMember``): a broadcast reaches
+        every other member, a message to a name every member whose name starts with it (itself included)."""
+        take = getattr(robot.controller, "take_messages", None)
+        if take is None:
+            return
+        member: _RobotPeer
+        for recipient, data in take():
+            for member in self.robots:
+                if member.team != robot.team or not member.alive:
+                    continue
+                if member is robot if recipient is None else not (
+                        member.name.startswith(recipient) or member.controller.name.startswith(recipient)):
+                    continue
+                self._add_event(member, MessageEvent(time=self.time, sender=robot.name, data=data))
 
     def _scan(self, robot: _RobotPeer) -> None:
         start = robot.last_radar_heading
@@ -1065,12 +1159,17 @@ class Battle:
             return
         dead: _RobotPeer
         for dead in self._shuffled(self._dead_this_turn):
-            remaining = sum(1 for r in self.robots if r.alive and r is not dead and not r.sentry)
-            dead.stats.score_death(remaining, dead.is_winner)
+            if dead.team is None:
+                remaining = (self._contestants_alive(None) if self.teams else
+                             sum(1 for r in self.robots if r.alive and r is not dead and not r.sentry))
+                dead.stats.score_death(remaining, dead.is_winner)
+            elif not any(r.alive and r.team == dead.team for r in self.robots):  # a team places with its last
+                dead.stats.score_death(self._contestants_alive(dead.team), dead.is_winner)
             for robot in self._shuffled(self.robots):
                 if robot.alive:
                     self._add_event(robot, RobotDeathEvent(time=self.time, name=self._name_for(robot, dead)))
-                    robot.stats.score_survival()
+                    if robot.team is None or robot.team != dead.team:
+                        robot.stats.score_survival()
         self._dead_this_turn = []
 
     def _shutdown_turn(self) -> None:
@@ -1079,14 +1178,25 @@ class Battle:
             ended = RoundEndedEvent(time=self.time, round=self.round_num, turns=self.time,
                                     total_turns=self.total_turns)
             robot: _RobotPeer
+            leader_won = False
+            winning_team = None
             for robot in self._shuffled(self.robots):
                 self._add_event(robot, ended)
                 if robot.alive and not robot.is_winner and not robot.sentry:
-                    robot.stats.score_last_survivor()
-                    if robot.stats.is_active:
+                    robot.stats.score_last_survivor(len(robot.teammates))
+                    if robot.stats.is_active and (robot.team is None or robot.leader):
                         robot.stats.firsts += 1
                     robot.is_winner = True
                     self._add_event(robot, WinEvent(time=self.time))
+                    if robot.team is not None:
+                        if robot.leader:
+                            leader_won = True
+                        else:
+                            winning_team = robot.team
+            if not leader_won and winning_team is not None:  # the team's first goes to its (dead) leader
+                for robot in self.robots:
+                    if robot.team == winning_team and robot.leader and robot.stats.is_active:
+                        robot.stats.firsts += 1
         self._halting = self.end_timer > rules.TURNS_BEFORE_HALT
         self.end_timer += 1
 
@@ -1235,7 +1345,7 @@ class Battle:
             if self.round_num == self.settings.num_rounds - 1:
                 self._add_event(robot, BattleEndedEvent(time=self.time))
             self._stop_robot(robot)
-        winners = [r.name for r in self.robots if r.is_winner]
+        winners = list(dict.fromkeys(r.name if r.team is None else r.team for r in self.robots if r.is_winner))
         scores = {r.name: r.stats.round_score for r in self.robots}
         for robot in self.robots:
             robot.stats.finish_round()
@@ -1268,6 +1378,11 @@ class Battle:
         self._reset_inactive_turn_count(10.0)
         if robot.alive:
             self._add_event(robot, DeathEvent(time=self.time))
+            if robot.leader:  # Robocode: a team that loses its leader loses 30 energy per robot alive
+                mate: _RobotPeer
+                for mate in self.robots:
+                    if mate.alive and mate is not robot and mate.team == robot.team:
+                        self._update_energy(mate, -rules.LEADER_DEATH_DAMAGE)
             self._dead_this_turn.append(robot)
         self._update_energy(robot, -robot.energy)
         robot.alive = False
@@ -1281,7 +1396,7 @@ class Battle:
         robot.events.append(event)
 
     def _name_for(self, viewer: _RobotPeer, other: _RobotPeer) -> str:
-        if self.settings.hide_enemy_names:
+        if self.settings.hide_enemy_names and (viewer.team is None or viewer.team != other.team):
             return f"#{other.index + 1}"
         return other.name
 

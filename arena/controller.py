@@ -134,6 +134,11 @@ class RobotStatics:
     data_dir: Path | None = None
     sentry_border_size: int = 100
     """Width of the border area where sentry robots stay (Robocode's ``sentryBorderSize``)."""
+    team_name: str | None = None
+    """The robot's team ('MyFirstTeam (1)'), or None."""
+    teammates: tuple[str, ...] | None = None
+    """The names of its teammates (itself left out), or None for a robot in no team (Robocode's
+    ``getTeammates()``)."""
 
 
 class Controller(Protocol):

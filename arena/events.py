@@ -8,6 +8,7 @@ Angles are stored in radians (``bearing_radians``) with degree properties (``bea
 from __future__ import annotations
 
 import math
+import pickle
 from dataclasses import dataclass, field
 from typing import Any, ClassVar, NamedTuple
 
@@ -278,6 +279,23 @@ class BattleEndedEvent(Event):
 
 
 @dataclass(frozen=True, slots=True, kw_only=True)
+class MessageEvent(Event):
+    """A teammate's message (``TeamRobot.send_message``/``broadcast_message``), delivered the turn after it was
+    sent, as a serialized copy: ``message`` is the receiver's own copy (each read unpickles a fresh one)."""
+
+    sender: str
+    data: bytes = field(repr=False)
+    """The message as the sender pickled it."""
+    DEFAULT_PRIORITY: ClassVar[int] = 75
+    HANDLER: ClassVar[str] = "on_message_received"
+
+    @property
+    def message(self) -> Any:
+        """The object the teammate sent (a copy of it)."""
+        return pickle.loads(self.data)
+
+
+@dataclass(frozen=True, slots=True, kw_only=True)
 class PaintEvent(Event):
     """Painting is on for this robot: ``on_paint(g)`` is called with its graphics, once per turn."""
 
@@ -402,7 +420,7 @@ EVENT_CLASSES: dict[str, type[Event]] = {
     cls.__name__: cls
     for cls in (ScannedRobotEvent, HitByBulletEvent, HitRobotEvent, HitWallEvent, BulletHitEvent,
                 BulletHitBulletEvent, BulletMissedEvent, RobotDeathEvent, CustomEvent, StatusEvent,
-                SkippedTurnEvent, WinEvent, DeathEvent, RoundEndedEvent, BattleEndedEvent, PaintEvent,
+                SkippedTurnEvent, WinEvent, DeathEvent, RoundEndedEvent, BattleEndedEvent, PaintEvent, MessageEvent,
                 *INTERACTIVE_EVENT_CLASSES)
 }
 """Event classes by Robocode name, for ``set_event_priority``."""

@@ -67,6 +67,12 @@ START_ENERGY = 100.0
 """Energy of an ordinary robot at the start of a round."""
 SENTRY_EXTRA_ENERGY = 400.0
 """Energy a sentry robot (``BorderSentry``) starts with on top of ``START_ENERGY``."""
+LEADER_EXTRA_ENERGY = 100.0
+"""Energy a team's leader (its first robot) starts with on top of ``START_ENERGY``."""
+DROID_EXTRA_ENERGY = 20.0
+"""Energy a droid (``Droid``, no radar) starts with on top of ``START_ENERGY``."""
+LEADER_DEATH_DAMAGE = 30.0
+"""Energy each living teammate loses when its team's leader dies."""
 DEFAULT_SENTRY_BORDER_SIZE = 100
 """Width of the border area sentry robots keep to, unless the battle says otherwise (Robocode's default)."""
 ROBOT_HIT_DAMAGE = 0.6

@@ -143,6 +143,19 @@ def rank_results(stats: list[RobotStatistics]) -> list[RobotResult]:
     return results
 
 
+def team_statistics(name: str, members: list[RobotStatistics]) -> RobotStatistics:
+    """A team's statistics, its members' summed (Robocode's ``TeamStatistics``): totals, placings, skipped turns."""
+    team = RobotStatistics(name, members[0].robot_count if members else 0)
+    for member in members:
+        for column in SCORE_COLUMNS:
+            team.totals[column] += member.totals[column]
+        team.firsts += member.firsts
+        team.seconds += member.seconds
+        team.thirds += member.thirds
+        team.skipped_turns += member.skipped_turns
+    return team
+
+
 def java_round(value: float) -> int:
     """Robocode's rounding of scores for display: ``(int)(x + 0.5)``."""
     return int(value + 0.5)

@@ -1,7 +1,7 @@
 """The bot API in both Robocode styles, and the sample bots.
 
 Write a bot by subclassing :class:`Robot` (blocking calls), :class:`AdvancedRobot` (setters and ``execute()``) or
-:class:`RateControlRobot`, or :class:`JuniorRobot` (Robocode's simplified robot); see ``docs/bot-api.md``.
+:class:`RateControlRobot`, :class:`TeamRobot` (teams, with :class:`Droid`), or :class:`JuniorRobot`; see ``docs/bot-api.md``.
 """
 
 from arena import _compiled
@@ -15,6 +15,7 @@ from bots.robot import (
     AdvancedRobot,
     BorderSentry,
     BotController,
+    Droid,
     Condition,
     GunTurnCompleteCondition,
     MoveCompleteCondition,
@@ -23,10 +24,11 @@ from bots.robot import (
     Robot,
     TurnCompleteCondition,
 )
+from bots.team import Team, TeamRobot
 
 __all__ = [
-    "AdvancedRobot", "BorderSentry", "BotController", "Condition", "GunTurnCompleteCondition", "JuniorRobot",
+    "AdvancedRobot", "BorderSentry", "BotController", "Condition", "Droid", "GunTurnCompleteCondition", "JuniorRobot",
     "MoveCompleteCondition",
-    "RadarTurnCompleteCondition", "RateControlRobot", "Robot", "TurnCompleteCondition", "colors", "create_battle",
+    "RadarTurnCompleteCondition", "RateControlRobot", "Robot", "Team", "TeamRobot", "TurnCompleteCondition", "colors", "create_battle",
     "make_controllers", "parse_positions",
 ]

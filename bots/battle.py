@@ -11,11 +11,28 @@ import numpy as np
 from arena import Battle, BattleSettings, Controller, InitialPosition
 from bots.robot import BotController, Robot
 from bots.sandbox import SandboxedBot
+from bots.team import Team, is_team_spec, parse_team_spec
 
-BotSpec = str | type[Robot] | type | Controller | SandboxedBot
+BotSpec = str | type[Robot] | type | Controller | SandboxedBot | Team
 """A bot: a name or path understood by :func:`bots.loader.load_bot_class`, a bot class (or a class with a
-``controller(entropy, hang_timeout)`` class method, as :class:`bots.java.JavaBot`), a controller, or a
-:class:`bots.sandbox.SandboxedBot` (played in a confined process of its own)."""
+``controller(entropy, hang_timeout)`` class method, as :class:`bots.java.JavaBot`), a controller, a
+:class:`bots.sandbox.SandboxedBot` (played in a confined process of its own), or a team: a
+:class:`bots.team.Team`, 'team:Name=botA,botB' or a Robocode ``.team`` file."""
+
+
+def expand_teams(bots: Sequence[BotSpec]) -> tuple[list[BotSpec], list[str | None]]:
+    """The robots of ``bots`` with each team's members in its place, and each robot's team name (None: none)."""
+    robots: list[BotSpec] = []
+    teams: list[str | None] = []
+    for spec in bots:
+        team = parse_team_spec(spec) if is_team_spec(spec) else spec
+        if isinstance(team, Team):
+            robots.extend(team.members)
+            teams.extend([team.name] * len(team.members))
+        else:
+            robots.append(spec)
+            teams.append(None)
+    return robots, teams
 
 
 def make_controllers(bots: Sequence[BotSpec], seed: int | None = None, sandbox: bool = False,
@@ -82,12 +99,13 @@ def create_battle(bots: Sequence[BotSpec], settings: BattleSettings | None = Non
     >>> print(results.table())                                                                     # doctest: +SKIP
     """
     settings = settings or BattleSettings()
+    robots, teams = expand_teams(bots)
     if positions is not None:
-        check_positions(positions, len(bots), settings.width, settings.height)
-    controllers = make_controllers(bots, seed, sandbox, settings.hang_timeout, settings.hang_wall_timeout)
+        check_positions(positions, len(robots), settings.width, settings.height)
+    controllers = make_controllers(robots, seed, sandbox, settings.hang_timeout, settings.hang_wall_timeout)
     try:
         return Battle(settings, controllers, seed=seed, positions=positions, data_dir=data_dir,
-                      obstacles=obstacles)
+                      obstacles=obstacles, teams=teams if any(t is not None for t in teams) else None)
     except BaseException:
         _close(controllers)
         raise

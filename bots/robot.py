@@ -152,8 +152,8 @@ class _EventManager:
         self.interruptible: dict[int, bool] = {}
         self.priorities: dict[type, int] = {}
         cls = type(robot)
-        self.handlers = {name: getattr(robot, name) for name in _HANDLER_NAMES
-                         if getattr(cls, name) is not getattr(Robot, name)}
+        self.handlers = {name: getattr(robot, name) for name in _HANDLER_NAMES  # TeamRobot adds a handler
+                         if getattr(cls, name, None) is not getattr(Robot, name, None)}
         self.wants_status = "on_status" in self.handlers
         """StatusEvents are queued only for bots that handle them: they are dispatched at once otherwise."""
         self.paints = False
@@ -916,6 +916,11 @@ class BorderSentry:
     """
 
 
+class Droid:
+    """Robocode's ``Droid``: mix it in (``class Soldier(TeamRobot, Droid)``) for a robot without a radar (it
+    never scans) that starts with 120 energy; it relies on its teammates' messages to find enemies."""
+
+
 class RateControlRobot(AdvancedRobot):
     """Robocode's ``RateControlRobot``: velocity and turn rates applied at every ``execute()``."""
 
@@ -1002,6 +1007,7 @@ class BotController:
         self.name = name or bot_class.__name__
         self.kind = bot_class.KIND
         self.is_sentry = issubclass(bot_class, BorderSentry)
+        self.is_droid = issubclass(bot_class, Droid)
         self.failure: str | None = None
         self.entropy = entropy if entropy is not None else np.random.SeedSequence().entropy
         self.engine: greenlet.greenlet = greenlet.getcurrent()
@@ -1028,6 +1034,11 @@ class BotController:
         self.paint_ops = ()
         if self.robot is not None:
             self.robot._set_painting(self.painting)
+
+    def take_messages(self) -> list[tuple[str | None, bytes]]:
+        """The team messages the bot sent since the last call, as (recipient or None, pickled message)."""
+        take = getattr(self.robot, "_take_messages", None)
+        return [] if take is None else take()
 
     def take_handler_errors(self) -> tuple[int, list[tuple[int, str, str]]]:
         """The handler exceptions since the last call: their count and the first few of them."""

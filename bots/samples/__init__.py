@@ -23,6 +23,8 @@ SAMPLE_BOTS: dict[str, str] = {
     "SmoothSpinBot": "bots.samples.smooth_spin_bot:SmoothSpinBot",
     "MyFirstJuniorRobot": "bots.samples.my_first_junior_robot:MyFirstJuniorRobot",
     "BorderGuard": "bots.samples.border_guard:BorderGuard",
+    "MyFirstLeader": "bots.samples.my_first_leader:MyFirstLeader",
+    "MyFirstDroid": "bots.samples.my_first_droid:MyFirstDroid",
 }
 
 # Built-in name -> one line for `tankarena bots`.
@@ -42,11 +44,19 @@ SAMPLE_DESCRIPTIONS: dict[str, str] = {
     "SmoothSpinBot": "SpinBot with wall smoothing: circles at v=5 and never drives into a wall.",
     "MyFirstJuniorRobot": "JuniorRobot: a seesaw spinning its gun, turning away when hit.",
     "BorderGuard": "Sentry (BorderSentry): guards the border, fires at the nearest predicted target; paints.",
+    "MyFirstLeader": "TeamRobot: MyFirstTeam's leader; seesaws, scans and sends enemy positions to its droids.",
+    "MyFirstDroid": "Droid (no radar): fires where MyFirstTeam's leader says an enemy is.",
 }
 
-OPPONENTS: tuple[str, ...] = tuple(name for name in SAMPLE_BOTS if name not in ("MyFirstJuniorRobot", "BorderGuard"))
-"""The classic samples and SmoothSpinBot: the general opponents of the learning study. The junior and sentry
-samples joined later and stay out, so that studies compare over the years (and a sentry never wins a round)."""
+SAMPLE_TEAMS: dict[str, tuple[str, ...]] = {
+    "MyFirstTeam": ("MyFirstLeader", "MyFirstDroid", "MyFirstDroid", "MyFirstDroid", "MyFirstDroid"),
+}
+"""Built-in teams (``team:MyFirstTeam``): Robocode's sampleteam.MyFirstTeam, its leader first."""
+
+OPPONENTS: tuple[str, ...] = tuple(name for name in SAMPLE_BOTS if name not in ("MyFirstJuniorRobot", "BorderGuard",
+                                                                         "MyFirstLeader", "MyFirstDroid"))
+"""The classic samples and SmoothSpinBot: the general opponents of the learning study. The junior, sentry and
+team samples joined later and stay out, so that studies compare over the years (and a sentry never wins a round)."""
 
 
 def describe(name: str) -> str:
