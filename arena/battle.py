@@ -591,8 +591,9 @@ class Battle:
                 robot.teammates = tuple(n for n in names if n != robot.name)
         return members
 
-    def _contestants_alive(self, team: str | None) -> int:
-        """Robocode's active contestants: robots in no team and teams (but ``team``) with a robot alive."""
+    def _contestants_alive(self, team):  # noqa: ANN001, ANN202 - typed in battle.pxd (a C method)
+        """Robocode's active contestants: robots in no team and teams (but ``team``, a name or None) with a robot
+        alive."""
         teams = set()
         count = 0
         robot: _RobotPeer

@@ -1,7 +1,8 @@
 """The bot API in both Robocode styles, and the sample bots.
 
 Write a bot by subclassing :class:`Robot` (blocking calls), :class:`AdvancedRobot` (setters and ``execute()``) or
-:class:`RateControlRobot`, :class:`TeamRobot` (teams, with :class:`Droid`), or :class:`JuniorRobot`; see ``docs/bot-api.md``.
+:class:`RateControlRobot`, :class:`TeamRobot` (teams, with :class:`Droid`), or :class:`JuniorRobot`; see
+``docs/bot-api.md``.
 """
 
 from arena import _compiled
@@ -15,8 +16,8 @@ from bots.robot import (
     AdvancedRobot,
     BorderSentry,
     BotController,
-    Droid,
     Condition,
+    Droid,
     GunTurnCompleteCondition,
     MoveCompleteCondition,
     RadarTurnCompleteCondition,
@@ -28,7 +29,6 @@ from bots.team import Team, TeamRobot
 
 __all__ = [
     "AdvancedRobot", "BorderSentry", "BotController", "Condition", "Droid", "GunTurnCompleteCondition", "JuniorRobot",
-    "MoveCompleteCondition",
-    "RadarTurnCompleteCondition", "RateControlRobot", "Robot", "Team", "TeamRobot", "TurnCompleteCondition", "colors", "create_battle",
-    "make_controllers", "parse_positions",
+    "MoveCompleteCondition", "RadarTurnCompleteCondition", "RateControlRobot", "Robot", "Team", "TeamRobot",
+    "TurnCompleteCondition", "colors", "create_battle", "make_controllers", "parse_positions",
 ]

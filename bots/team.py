@@ -89,8 +89,8 @@ def is_team_spec(spec: object) -> bool:
 
 
 def parse_team_spec(spec: str) -> Team:
-    """A team from 'team:Name=botA,botB,...', a built-in team ('team:MyFirstTeam') or a Robocode ``.team`` file (its ``team.members`` line;
-    members that are files are found next to the team file).
+    """A team from 'team:Name=botA,botB,...', a built-in team ('team:MyFirstTeam') or a Robocode ``.team`` file
+    (its ``team.members`` line; members that are files are found next to the team file).
 
     >>> parse_team_spec("team:Duo=SpinBot,Walls")
     Team(name='Duo', members=('SpinBot', 'Walls'))

@@ -9,8 +9,9 @@ from collections.abc import Callable
 from pathlib import Path
 
 from arena import BattleResults
-from bots import Robot, create_battle
+from bots import Robot, Team, create_battle
 from bots.sandbox import SandboxedBot
+from bots.team import is_team_spec, parse_team_spec
 from tournaments.config import TournamentConfig
 from tournaments.record import Fault, MatchRecord, trim_detail
 from tournaments.schedule import Match
@@ -60,11 +61,11 @@ def play_match(config: TournamentConfig, match: Match, resolve: BotResolver) -> 
     specs = tuple(config.bots[i] for i in match.bots)
     started = time.perf_counter()
     try:
-        classes = [resolve(spec) for spec in specs]
+        classes = [_resolve_team(spec, resolve) if is_team_spec(spec) else resolve(spec) for spec in specs]
         with tempfile.TemporaryDirectory(prefix="tankarena-match-") as data_dir:
             battle = create_battle(classes, config.battle_settings(match.rounds), seed=match.seed,
                                    data_dir=Path(data_dir))
-            names = battle.names
+            robots = battle.names
             results = battle.run()
     except BotLoadError as exc:
         return failed_record(config, match, f"cannot load a bot: {exc}", time.perf_counter() - started)
@@ -75,7 +76,13 @@ def play_match(config: TournamentConfig, match: Match, resolve: BotResolver) -> 
         detail = trim_detail(traceback.format_exc())
         return failed_record(config, match, f"engine error: {type(exc).__name__}: {exc}\n{detail}",
                              time.perf_counter() - started)
-    return _record(match, specs, names, results, time.perf_counter() - started)
+    return _record(match, specs, robots, results, time.perf_counter() - started)
+
+
+def _resolve_team(spec: str, resolve: BotResolver) -> Team:
+    """A team spec's team, each member resolved as a bot of its own."""
+    team = parse_team_spec(spec)
+    return Team(team.name, tuple(resolve(member) for member in team.members))
 
 
 def failed_record(config: TournamentConfig, match: Match, reason: str, elapsed: float = 0.0) -> MatchRecord:
@@ -85,9 +92,13 @@ def failed_record(config: TournamentConfig, match: Match, reason: str, elapsed: 
                        elapsed=elapsed)
 
 
-def _record(match: Match, specs: tuple[str, ...], names: list[str], results: BattleResults,
+def _record(match: Match, specs: tuple[str, ...], robots: list[str], results: BattleResults,
             elapsed: float) -> MatchRecord:
+    team_of = {member: team for team, members in results.teams.items() for member in members}
+    names = list(dict.fromkeys(team_of.get(robot, robot) for robot in robots))  # one per participant, in order
     position = {name: i for i, name in enumerate(names)}
+    for team, members in results.teams.items():  # a team member's faults are its team's
+        position.update(dict.fromkeys(members, position[team]))
     rows = {row.name: row for row in results.robots}
     totals = tuple(rows[name] for name in names)
     faults = tuple(Fault(position[f.name], f.round, f.time, f.reason, trim_detail(f.detail))
@@ -96,5 +107,7 @@ def _record(match: Match, specs: tuple[str, ...], names: list[str], results: Bat
         match.index, specs, match.seed, match.first_round, match.rounds, "ok",
         winners=tuple(None if r.winner is None else position[r.winner] for r in results.rounds),
         turns=tuple(r.turns for r in results.rounds),
-        scores=tuple(tuple(r.scores[name] for name in names) for r in results.rounds),
+        scores=tuple(tuple(sum(r.scores[m] for m in results.teams.get(name, (name,))) for name in names)
+                     for r in results.rounds),
         totals=totals, faults=faults, elapsed=elapsed)
+

@@ -88,12 +88,14 @@ def check_bots(config: TournamentConfig, sandbox: bool = True) -> None:
     """
     from bots.loader import is_code_spec, load_bot_class
     from bots.sandbox import check_bot
+    from bots.team import is_team_spec, parse_team_spec
 
-    for spec in config.bots:
-        if sandbox and is_code_spec(spec):
-            check_bot(spec)
-        else:
-            load_bot_class(spec)
+    for participant in config.bots:
+        for spec in parse_team_spec(participant).members if is_team_spec(participant) else (participant,):
+            if sandbox and is_code_spec(spec):
+                check_bot(spec)
+            else:
+                load_bot_class(spec)
 
 
 def run_tournament(config: TournamentConfig | None, out: Path, options: RunOptions | None = None,

@@ -59,6 +59,7 @@ def test_registry_lists_every_sample_with_a_description() -> None:
     expected = {
         "SpinBot", "Walls", "Tracker", "TrackFire", "Crazy", "Fire", "RamFire", "Corners",
         "SittingDuck", "MyFirstRobot", "VelociRobot", "Target", "SmoothSpinBot", "MyFirstJuniorRobot", "BorderGuard",
+        "MyFirstLeader", "MyFirstDroid",
     }  # fmt: skip
     assert set(SAMPLE_BOTS) == expected
     assert set(SAMPLE_DESCRIPTIONS) == expected
