@@ -232,3 +232,18 @@ def test_existing_outputs_are_kept_unless_forced_and_links_are_never_followed(tm
         linked = runner.invoke(app, ["battle", "SpinBot", "Walls", "--rounds", "1", option, str(link), "--force"])
         assert linked.exit_code == 2 and "symbolic link" in linked.output
     assert target.read_text() == "keep me\n"
+
+
+def test_battle_plays_teams_with_one_results_row_per_team() -> None:
+    result = runner.invoke(app, ["battle", "team:MyFirstTeam", "team:Duo=Walls,SpinBot", "--rounds", "1",
+                                 "--seed", "1", "--json"])
+    assert result.exit_code == 0, result.output
+    data = json.loads(result.output)
+    assert {r["name"] for r in data["robots"]} == {"MyFirstTeam (1)", "Duo (2)"}
+    assert data["teams"]["Duo (2)"] == ["Walls", "SpinBot"]
+
+
+def test_battle_refuses_an_unknown_team() -> None:
+    result = runner.invoke(app, ["battle", "team:Nobody", "Walls"])
+    assert result.exit_code != 0
+    assert "team:Name=botA,botB" in result.output

@@ -43,3 +43,11 @@ def test_a_melee_puts_every_bot_in_every_battle(tmp_path: Path) -> None:
     assert [row.rounds for row in summary.rows] == [2, 2, 2]
     assert len(summary.cells) == 6 and all(cell.rounds == 2 for cell in summary.cells)
     assert sum(row.wins for row in summary.rows) <= 2
+
+
+def test_a_team_plays_as_one_participant(tmp_path: Path) -> None:
+    run_tournament(small_config("team:MyFirstTeam", "team:Duo=Walls,SpinBot", "Crazy", rounds=2), tmp_path,
+                   RunOptions(backend="serial"))
+    saved = comparable(json.loads((tmp_path / SUMMARY_JSON).read_text()))
+    assert saved["matches"] == {"scheduled": 6, "played": 6, "failed": 0, "missing": 0}
+    assert sum(row["rounds"] for row in saved["ranking"]) == 2 * 6
