@@ -9,13 +9,16 @@ learned criterion from a seed, and :func:`run_experiment` trains it ``repeats`` 
 
 from __future__ import annotations
 
+import functools
 import json
 import math
+import multiprocessing
 import statistics
 from collections.abc import Callable
+from concurrent.futures import ProcessPoolExecutor, as_completed
 from dataclasses import dataclass, field, replace
 from pathlib import Path
-from typing import Any
+from typing import Any, Literal
 
 import numpy as np
 
@@ -43,10 +46,13 @@ from brains.robot import (
     LearnedCriterion,
     LearningRun,
     SectorInputs,
+    SomStates,
     WallInputs,
     evaluate,
     train,
 )
+from brains.som import SelfOrganisingMap, SomSettings
+from brains.stats import difference_interval, mann_whitney, mean_interval, wilson_interval
 from brains.tabular import ALGORITHM_NAMES, EpsilonSchedule, TabularLearner, TraceSettings
 
 PAPER_000 = TraceSettings("naive", learning_rate=0.288282, discount=0.9, trace_decay=0.869965)
@@ -70,7 +76,14 @@ DOOR_GRID = GridStates(tuple((0.25,) for _ in range(8)))
 """A fixed grid for door traversal: each of the 8 inverted sector minima near (closer than 2 tank lengths) or
 far, 256 states (the ``000`` paper's SOM had 221)."""
 
+PAPER_CRITERION_002 = LearnedCriterion(turns_without_failure=500, budget=150_000)
+"""The ``002`` paper's learned criterion: 250 steps (decisions, 500 turns here) without a failure."""
+PAPER_TASK_002 = WallFollowing(max_turns=None)
+"""The ``002`` paper's episodes: they last until a failure."""
+
 Setup = tuple[TankTaskEnv, Agent, LearnedCriterion]
+Progress = Callable[[int, int, str], None]
+"""Told after each run: (runs done, runs in all, what the run did)."""
 
 
 @dataclass(frozen=True)
@@ -85,6 +98,22 @@ class Condition:
     """Its position on the plot's x axis for sweeps (vigilance, lambda), None for bars."""
     group: str = ""
     """Sweeps: the curve the row belongs to."""
+    key: str = ""
+    """Rows with the same non-empty key are the same set-up in several experiments: each seed runs once."""
+
+
+@dataclass(frozen=True)
+class Claim:
+    """One of a paper's ordering claims between two rows, tested on our runs."""
+
+    text: str
+    """The claim as the paper makes it."""
+    first: str
+    """The label of the row the paper finds faster (or as fast, for ``"similar"``)."""
+    second: str
+    kind: Literal["faster", "similar"] = "faster"
+    """``"faster"``: one-sided U test that ``first`` learns in less time; ``"similar"``: two-sided, no
+    difference expected."""
 
 
 @dataclass(frozen=True)
@@ -111,8 +140,41 @@ class Experiment:
     """Plot the mean reward per window of decisions against learning time (the ``002`` Fig. 8) instead."""
     success_label: str = "Greedy: 2,000 turns without failure"
     """What the greedy test after learning counts as a success (the table's column)."""
-    runner: Callable[[Experiment, int, int, Callable[[str], None] | None], Report] | None = None
+    runner: Callable[[Experiment, int, int, Progress | None], Report] | None = None
     """Runs the experiment itself (``repeats``, ``seed``, ``progress``) instead of training ``conditions``."""
+    claims: tuple[Claim, ...] = ()
+    """The paper's ordering claims, tested on the learning times."""
+
+
+SOM_SAMPLES = 4000
+"""Inputs the ``000`` paper's SOM is trained on: 8 inverted sector minima with a wall within 3 tank lengths."""
+
+
+def wall_readings(samples: int = SOM_SAMPLES, seed: int = 0, near: float = 3.0) -> np.ndarray:
+    """The 8 inverted sector minima of a tank driven at random in the room, kept when an obstacle or wall is
+    within ``near`` tank lengths (the ``000`` paper's "readings collected when the robot was moved close to a
+    wall"); the room's starts are near its walls and every failure restarts there."""
+    rng = np.random.default_rng(seed)
+    env = WallFollowingEnv(WallFollowing(max_turns=200))
+    perception = SectorInputs(8)
+    env.reset(seed=int(rng.integers(2**63)))
+    kept: list[np.ndarray] = []
+    while len(kept) < samples:
+        _, _, terminated, truncated, _ = env.step(int(rng.integers(len(env.settings.actions))))
+        if terminated or truncated:
+            env.reset()
+        if env.readings.min() < near * TANK_LENGTH:
+            kept.append(perception(env))
+    return np.array(kept)
+
+
+@functools.cache
+def wall_som(seed: int = 0) -> SelfOrganisingMap:
+    """The fixed 220-neuron SOM (20 x 11) of the ``000`` paper, trained once per process on :func:`wall_readings`."""
+    rng = np.random.default_rng(seed)
+    som = SelfOrganisingMap(8, SomSettings(), rng)
+    som.train(wall_readings(seed=seed))
+    return som
 
 
 def _wall_agent(settings: TraceSettings, states: str = "grid320", vigilance: float = 0.9125,
@@ -124,6 +186,8 @@ def _wall_agent(settings: TraceSettings, states: str = "grid320", vigilance: flo
             return Agent(WallInputs(), GridBuilder(STUDY_320), learner, EXPLORATION)
         if states == "grid4096":
             return Agent(SixSectors(), GridBuilder(STUDY_4096), learner, EXPLORATION)
+        if states == "som":
+            return Agent(SectorInputs(8), SomStates(wall_som()), learner, EXPLORATION)
         art = FuzzyArtSettings(vigilance=vigilance, choice=ART_000.choice, learning_rate=ART_000.learning_rate,
                                coding=coding)  # type: ignore[arg-type]
         return Agent(SectorInputs(8), ArtStates(8, art), learner, EXPLORATION)
@@ -152,6 +216,8 @@ def _door(beams: int, states: str, coding: str = "complement") -> Callable[[], S
         learner = TabularLearner(len(env.settings.actions), PAPER_000)
         if states == "grid":
             return env, Agent(SectorInputs(8), GridBuilder(DOOR_GRID), learner, EXPLORATION), DOOR_CRITERION
+        if states == "som":
+            return env, Agent(SectorInputs(8), SomStates(wall_som()), learner, EXPLORATION), DOOR_CRITERION
         art = FuzzyArtSettings(vigilance=ART_000.vigilance, choice=ART_000.choice,
                                learning_rate=ART_000.learning_rate, coding=coding)  # type: ignore[arg-type]
         perception = SectorInputs(8) if beams == 8 else BeamInputs()
@@ -159,16 +225,47 @@ def _door(beams: int, states: str, coding: str = "complement") -> Callable[[], S
     return build
 
 
+def _paper_settings(algorithm: str) -> TraceSettings:
+    return TraceSettings(algorithm, learning_rate=PAPER_000.learning_rate,  # type: ignore[arg-type]
+                         discount=PAPER_000.discount, trace_decay=PAPER_000.trace_decay)
+
+
 def _table1() -> list[Condition]:
     paper = {"q-learning": ("00:29:37", "00:13:59"), "watkins": ("00:21:35", "00:12:32"),
              "naive": ("00:17:21", "00:08:21"), "tbf": ("00:16:39", "00:08:14")}
     rows = []
-    for algorithm, (time, deviation) in paper.items():
-        settings = TraceSettings(algorithm, learning_rate=PAPER_000.learning_rate,  # type: ignore[arg-type]
-                                 discount=PAPER_000.discount, trace_decay=PAPER_000.trace_decay)
-        rows.append(Condition(ALGORITHM_NAMES[algorithm], _wall(_wall_agent(settings)),
-                              {"time": time, "deviation": deviation}))
+    for states, suffix in (("grid320", ""), ("som", ", SOM")):
+        for algorithm, (time, deviation) in paper.items():
+            rows.append(Condition(ALGORITHM_NAMES[algorithm] + suffix,
+                                  _wall(_wall_agent(_paper_settings(algorithm), states)),
+                                  {"time": time, "deviation": deviation}))
     return rows
+
+
+def _table1_claims() -> tuple[Claim, ...]:
+    claims = []
+    for suffix in ("", ", SOM"):
+        q, w, n, t = (ALGORITHM_NAMES[a] + suffix for a in ("q-learning", "watkins", "naive", "tbf"))
+        claims += [Claim("Watkins' Q(lambda) is faster than Q-learning", w, q),
+                   Claim("Naive Q(lambda) is faster than Watkins' Q(lambda)", n, w),
+                   Claim("time before failure is faster than Q-learning", t, q),
+                   Claim("time before failure is as fast as Naive Q(lambda)", t, n, "similar")]
+    return tuple(claims)
+
+
+def _table1_why() -> list[Condition]:
+    """The cheapest readings of what the ``000`` paper leaves unstated, for time-before-failure against Q."""
+    pessimistic = replace(_paper_settings("tbf"), initial_value=-math.exp(-1 / 50))
+    short = LearnedCriterion(turns_without_failure=500, budget=150_000)
+    return [
+        Condition("Time before failure, pessimistic start", _wall(_wall_agent(pessimistic))),
+        Condition("Q-learning, 500-turn criterion", _wall(_wall_agent(_paper_settings("q-learning")),
+                                                         PAPER_TASK_002, short)),
+        Condition("Time before failure, 500-turn criterion", _wall(_wall_agent(_paper_settings("tbf")),
+                                                                  PAPER_TASK_002, short)),
+        Condition("Naive Q(lambda), 500-turn criterion", _wall(_wall_agent(_paper_settings("naive")),
+                                                              PAPER_TASK_002, short)),
+    ]
 
 
 def _fig2() -> list[Condition]:
@@ -183,8 +280,9 @@ def _fig2() -> list[Condition]:
 
 def _table2() -> list[Condition]:
     return [
-        Condition("fixed grid, 8 sectors", _door(8, "grid"), {"time": "01:36:53", "deviation": "00:57:55",
-                                                              "states": "221 (SOM)"}),
+        Condition("SOM, 8 sectors", _door(8, "som"), {"time": "01:36:53", "deviation": "00:57:55",
+                                                      "states": "221"}),
+        Condition("fixed grid, 8 sectors", _door(8, "grid")),
         Condition("Fuzzy ART, 8 sectors, no CC", _door(8, "art", "raw"),
                   {"time": "NA", "deviation": "NA", "states": "63.22"}),
         Condition("Fuzzy ART, 8 sectors, CC", _door(8, "art"),
@@ -202,36 +300,55 @@ def _sarsa(**options: Any) -> TraceSettings:
     return TraceSettings(**values)
 
 
+def _default_002(label: str, paper: dict[str, str], **options: Any) -> Condition:
+    """The ``002`` paper's default set-up (SARSA(0.8), 320 states, 8 actions, {-1, 0}): one run per seed."""
+    return Condition(label, _wall(_wall_agent(_sarsa())), paper, key="002-default", **options)
+
+
 def _table1_002() -> list[Condition]:
     cave = replace(WALL_TASK, map="cave")
-    return [Condition("room", _wall(_wall_agent(_sarsa())), {"time": "7:06 (auto_lab)", "quality": "good"}),
+    return [_default_002("room", {"time": "7:06 (auto_lab)", "quality": "good"}),
             Condition("cave", _wall(_wall_agent(_sarsa()), cave), {"time": "9:13", "quality": "good"})]
 
 
 def _table2_002() -> list[Condition]:
-    return [Condition("320 states (default)", _wall(_wall_agent(_sarsa())), {"time": "7:06"}),
+    return [_default_002("320 states (default)", {"time": "7:06"}),
             Condition("4096 states", _wall(_wall_agent(_sarsa(), "grid4096")), {"time": "6:30"})]
 
 
 def _table3_002() -> list[Condition]:
     six = replace(WALL_TASK, actions=paper_actions(count=6))
-    return [Condition("8 actions (default)", _wall(_wall_agent(_sarsa())), {"time": "7:06", "steps": "2616"}),
+    return [_default_002("8 actions (default)", {"time": "7:06", "steps": "2616"}),
             Condition("6 actions", _wall(_wall_agent(_sarsa()), six), {"time": "14:10", "steps": "5674"})]
 
 
 def _table4_002() -> list[Condition]:
-    return [Condition(f"{label}", _wall(_wall_agent(_sarsa()), replace(WALL_TASK, reward=reward)),  # type: ignore[arg-type]
-                      {"time": time})
-            for label, reward, time in (("{-1, 0} (default)", "default", "7:06"),
-                                        ("{-1, 0, +1}", "plus", "23:03"),
-                                        ("{-1, 0, 0.5, 1}", "graded", "9:13"))]
+    rows = [_default_002("{-1, 0} (default)", {"time": "7:06"})]
+    return rows + [Condition(label, _wall(_wall_agent(_sarsa()), replace(WALL_TASK, reward=reward)),  # type: ignore[arg-type]
+                             {"time": time})
+                   for label, reward, time in (("{-1, 0, +1}", "plus", "23:03"), ("{-1, 0, 0.5, 1}", "graded", "9:13"))]
 
 
 def _fig8_002() -> list[Condition]:
-    return [Condition(f"lambda {lam}", _wall(_wall_agent(_sarsa(trace_decay=lam))), x=lam, group="SARSA(lambda)")
+    return [_default_002(f"lambda {lam}", {}, x=lam, group="SARSA(lambda)") if lam == SARSA_002.trace_decay else
+            Condition(f"lambda {lam}", _wall(_wall_agent(_sarsa(trace_decay=lam))), x=lam, group="SARSA(lambda)")
             for lam in (0.1, 0.3, 0.5, 0.7, 0.8, 0.9)]
 
 
+def _criterion_002() -> list[Condition]:
+    """The ``002`` set-ups under its own learned criterion: 250 steps without a failure, endless episodes."""
+    def row(label: str, paper: dict[str, str], task: WallFollowing = PAPER_TASK_002, states: str = "grid320",
+            **options: Any) -> Condition:
+        return Condition(label, _wall(_wall_agent(_sarsa(**options), states), task, PAPER_CRITERION_002), paper)
+
+    return [row("default (SARSA 0.8, 8 actions)", {"time": "7:06", "steps": "2616"}),
+            row("6 actions", {"time": "14:10", "steps": "5674"},
+                replace(PAPER_TASK_002, actions=paper_actions(count=6))),
+            row("cave", {"time": "9:13"}, replace(PAPER_TASK_002, map="cave")),
+            row("4096 states", {"time": "6:30"}, states="grid4096"),
+            row("{-1, 0, +1}", {"time": "23:03"}, replace(PAPER_TASK_002, reward="plus")),
+            row("{-1, 0, 0.5, 1}", {"time": "9:13"}, replace(PAPER_TASK_002, reward="graded")),
+            *[row(f"lambda {lam}", {}, trace_decay=lam) for lam in (0.1, 0.5, 0.9)]]
 
 
 def clock(seconds: float) -> str:
@@ -260,7 +377,9 @@ class ConditionResult:
                 "mean_seconds": statistics.fmean(times) if times else None,
                 "std_seconds": statistics.stdev(times) if len(times) > 1 else None,
                 "median_seconds": statistics.median(times) if times else None,
+                "mean_interval": mean_interval(times),
                 "mean_turns": statistics.fmean([r.turns for r in self.learned]) if times else None,
+                "mean_decisions": statistics.fmean([r.decisions for r in self.learned]) if times else None,
                 "mean_states": statistics.fmean([r.states for r in self.runs]),
                 "greedy_success": statistics.fmean(self.greedy_success) if self.greedy_success else None,
                 "greedy_collision_free": (statistics.fmean(self.greedy_collision_free)
@@ -268,62 +387,158 @@ class ConditionResult:
                 "x": self.condition.x, "group": self.condition.group, "paper": self.condition.paper}
 
 
-def run_experiment(experiment: Experiment, repeats: int, seed: int,
-                   progress: Callable[[str], None] | None = None) -> list[ConditionResult]:
-    """Train every condition ``repeats`` times; after each run that learned, test the greedy policy."""
+RunOutcome = tuple[LearningRun, float | None, float | None]
+"""A run, and if it learned the greedy test's success and collision-free shares."""
+
+_CACHE: dict[tuple[str, int], RunOutcome] = {}
+"""Runs of keyed conditions by (key, seed), so that a set-up shared by several experiments runs once."""
+_JOBS: list[Condition] = []
+"""The conditions of the experiment being run; forked workers inherit them (their builders are closures)."""
+
+
+def _run_one(condition: Condition, seed: int, test_seed: int) -> RunOutcome:
+    env, agent, criterion = condition.build()
+    run = train(env, agent, criterion, seed)
+    if not run.learned:
+        return run, None, None
+    episodes, turns = (20, 1500) if isinstance(env, DoorTraversalEnv) else (5, 2000)
+    test_env = type(env)(replace(env.settings, max_turns=None))
+    outcome = evaluate(test_env, agent, episodes, turns, test_seed)
+    return run, outcome.success_rate, outcome.collision_free
+
+
+def _run_job(index: int, seed: int, test_seed: int) -> RunOutcome:
+    return _run_one(_JOBS[index], seed, test_seed)
+
+
+def run_experiment(experiment: Experiment, repeats: int, seed: int, progress: Progress | None = None,
+                   workers: int = 1) -> list[ConditionResult]:
+    """Train every condition ``repeats`` times (seeds ``seed + repeat``); after each run that learned, test the
+    greedy policy. ``workers`` > 1 runs the repeats in that many forked processes."""
+    conditions = experiment.conditions()
+    jobs = [(i, repeat) for i in range(len(conditions)) for repeat in range(repeats)]
+    outcomes: dict[tuple[int, int], RunOutcome] = {}
+    todo = []
+    for i, repeat in jobs:
+        key = (conditions[i].key, seed + repeat)
+        if conditions[i].key and key in _CACHE:
+            outcomes[(i, repeat)] = _CACHE[key]
+        else:
+            todo.append((i, repeat))
+    done = len(jobs) - len(todo)
+
+    def finished(i: int, repeat: int, outcome: RunOutcome) -> None:
+        nonlocal done
+        outcomes[(i, repeat)] = outcome
+        if conditions[i].key:
+            _CACHE[(conditions[i].key, seed + repeat)] = outcome
+        done += 1
+        if progress is not None:
+            run = outcome[0]
+            progress(done, len(jobs), f"{conditions[i].label} #{repeat + 1}: "
+                     f"{'learned' if run.learned else 'not learned'} in {clock(run.seconds)} ({run.turns} turns, "
+                     f"{run.states} states)")
+
+    if workers > 1 and len(todo) > 1:
+        _JOBS[:] = conditions
+        with ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context("fork")) as pool:
+            futures = {pool.submit(_run_job, i, seed + repeat, seed + 10_000 + repeat): (i, repeat)
+                       for i, repeat in todo}
+            for future in as_completed(futures):
+                finished(*futures[future], future.result())
+    else:
+        for i, repeat in todo:
+            finished(i, repeat, _run_one(conditions[i], seed + repeat, seed + 10_000 + repeat))
     results = []
-    for condition in experiment.conditions():
-        runs, greedy, safe = [], [], []
-        for repeat in range(repeats):
-            env, agent, criterion = condition.build()
-            run = train(env, agent, criterion, seed + repeat)
-            runs.append(run)
-            if run.learned:
-                episodes, turns = (20, 1500) if isinstance(env, DoorTraversalEnv) else (5, 2000)
-                test_env = type(env)(replace(env.settings, max_turns=None))
-                outcome = evaluate(test_env, agent, episodes, turns, seed + 10_000 + repeat)
-                greedy.append(outcome.success_rate)
-                safe.append(outcome.collision_free)
-            if progress is not None:
-                progress(f"{condition.label} #{repeat + 1}: {'learned' if run.learned else 'not learned'} in "
-                         f"{clock(run.seconds)} ({run.turns} turns, {run.states} states)")
-        results.append(ConditionResult(condition, runs, greedy, safe))
+    for i, condition in enumerate(conditions):
+        mine = [outcomes[(i, repeat)] for repeat in range(repeats)]
+        results.append(ConditionResult(condition, [m[0] for m in mine], [m[1] for m in mine if m[1] is not None],
+                                       [m[2] for m in mine if m[2] is not None]))
     return results
 
 
+def _interval(values: tuple[float, float] | None, format: Callable[[float], str] = clock) -> str:
+    return f"[{format(values[0])}, {format(values[1])}]" if values is not None else "-"
+
+
 def table(experiment: Experiment, results: list[ConditionResult], seconds_per_turn: float = 0.1) -> str:
-    """A markdown table: our learning time (mean and deviation), learned share and states, the paper's."""
+    """A markdown table: our learning time (mean with its 95% interval, deviation, median), learned share with
+    its 95% interval, decisions and states, the paper's numbers; then the paper's claims, tested."""
     paper_columns = list(dict.fromkeys(k for r in results for k in r.condition.paper))
-    head = ["Condition", "Learning time", "Std. deviation", "Median", "Learned", "States", experiment.success_label,
-            "without collision",
-            *[f"Paper: {c}" for c in paper_columns]]
+    head = ["Condition", "Learned [95% CI]", "Learning time", "[95% CI]", "Std. deviation", "Median", "Decisions",
+            "States", experiment.success_label, "without collision", *[f"Paper: {c}" for c in paper_columns]]
     lines = [f"**{experiment.paper}: {experiment.title}**", "", "| " + " | ".join(head) + " |",
              "|" + "---|" * len(head)]
     for result in results:
         s = result.summary()
+        low, high = wilson_interval(s["learned"], s["runs"])
         mean = clock(s["mean_seconds"]) if s["mean_seconds"] is not None else "NA"
         std = clock(s["std_seconds"]) if s["std_seconds"] is not None else "NA"
         median = clock(s["median_seconds"]) if s["median_seconds"] is not None else "NA"
+        decisions = f"{s['mean_decisions']:.0f}" if s["mean_decisions"] is not None else "NA"
         success = f"{100 * s['greedy_success']:.0f}%" if s["greedy_success"] is not None else "-"
         safe = f"{100 * s['greedy_collision_free']:.0f}%" if s["greedy_collision_free"] is not None else "-"
-        cells = [s["label"], mean, std, median, f"{s['learned']}/{s['runs']}", f"{s['mean_states']:.1f}", success, safe,
+        cells = [s["label"], f"{s['learned']}/{s['runs']} [{100 * low:.0f}%, {100 * high:.0f}%]", mean,
+                 _interval(s["mean_interval"]), std, median, decisions, f"{s['mean_states']:.1f}", success, safe,
                  *[result.condition.paper.get(c, "") for c in paper_columns]]
         lines.append("| " + " | ".join(cells) + " |")
     lines.append("")
     lines.append(f"Learning time: simulated time to the learned criterion ({seconds_per_turn} s per turn), mean "
-                 "over the runs that learned. Greedy: the learned policy without exploration or learning from new "
-                 "random starts (wall following: 5 runs of 2,000 turns; doors: 20 starts), averaged over the runs "
-                 "that learned. " + experiment.notes)
+                 "over the runs that learned, with a 95% percentile-bootstrap interval of that mean; learned share "
+                 "with Wilson's 95% interval; decisions: actions chosen until learned (the 002 paper's steps). "
+                 "Greedy: the learned policy without exploration or learning from new random starts (wall "
+                 "following: 5 runs of 2,000 turns; doors: 20 starts), averaged over the runs that learned. "
+                 + experiment.notes)
+    claims = claim_rows(experiment, results)
+    if claims:
+        lines += ["", "| Paper's claim | Test | p | Difference of means [95% CI] | Verdict |", "|---|---|---|---|---|"]
+        lines += ["| " + " | ".join([c["claim"], c["test"], f"{c['p']:.3f}", c["difference"], c["verdict"]]) + " |"
+                  for c in claims]
+        lines += ["", "Tests on the learning time of every run: a run that never learned counts as its whole "
+                  "budget (it ranks slowest). 'faster': one-sided Mann-Whitney U (normal approximation, tie "
+                  "correction), supported at p < 0.05, contradicted when the opposite one-sided test has "
+                  "p < 0.05; 'as fast': two-sided U test, consistent when p >= 0.05. Difference: first minus "
+                  "second, bootstrap 95% interval (minutes)."]
     return "\n".join(lines) + "\n"
 
 
-def run(experiment: Experiment, repeats: int, seed: int, progress: Callable[[str], None] | None = None) -> Report:
+def claim_rows(experiment: Experiment, results: list[ConditionResult]) -> list[dict[str, Any]]:
+    """Each of the experiment's claims tested: the test, p, the difference of means and a verdict."""
+    by_label = {r.condition.label: r for r in results}
+    rows = []
+    for claim in experiment.claims:
+        if claim.first not in by_label or claim.second not in by_label:
+            continue
+        a = [run.seconds for run in by_label[claim.first].runs]
+        b = [run.seconds for run in by_label[claim.second].runs]
+        minutes = difference_interval([v / 60 for v in a], [v / 60 for v in b])
+        difference = (f"{(statistics.fmean(a) - statistics.fmean(b)) / 60:+.1f} min "
+                      + (f"[{minutes[0]:+.1f}, {minutes[1]:+.1f}]" if minutes is not None else ""))
+        if claim.kind == "faster":
+            p = mann_whitney(a, b, "less").p
+            reverse = mann_whitney(a, b, "greater").p
+            verdict = ("supported" if p < 0.05 else f"contradicted: slower (p = {reverse:.3f})" if reverse < 0.05
+                       else "not shown")
+            test = f"U one-sided, n = {len(a)}, {len(b)}"
+        else:
+            p = mann_whitney(a, b, "two-sided").p
+            verdict = "consistent (no difference found)" if p >= 0.05 else (
+                "contradicted: faster" if statistics.median(a) < statistics.median(b) else "contradicted: slower")
+            test = f"U two-sided, n = {len(a)}, {len(b)}"
+        rows.append({"claim": f"{claim.text} ({claim.first} vs {claim.second})", "test": test, "p": p,
+                     "difference": difference, "verdict": verdict})
+    return rows
+
+
+def run(experiment: Experiment, repeats: int, seed: int, progress: Progress | None = None,
+        workers: int = 1) -> Report:
     """Run an experiment and report its table, data and plot."""
     if experiment.runner is not None:
         return experiment.runner(experiment, repeats, seed, progress)
-    results = run_experiment(experiment, repeats, seed, progress)
+    results = run_experiment(experiment, repeats, seed, progress, workers)
     data = {"experiment": experiment.name, "paper": experiment.paper, "repeats": repeats, "seed": seed,
-            "conditions": [{**r.summary(), "runs": [run.to_dict() for run in r.runs]} for r in results]}
+            "conditions": [{**r.summary(), "runs": [run.to_dict() for run in r.runs]} for r in results],
+            "claims": claim_rows(experiment, results)}
     draw = _plot_rewards if experiment.plot_rewards else _plot_times
     return Report(table(experiment, results), data, lambda ax: draw(experiment, results, ax))
 
@@ -349,22 +564,23 @@ def write_outputs(experiment: Experiment, report: Report, out: Path) -> list[Pat
 
 
 def _plot_times(experiment: Experiment, results: list[ConditionResult], ax: Any) -> None:
-    """Learning time (minutes, mean and deviation) per condition: bars, or curves over ``x`` for sweeps."""
+    """Learning time (minutes, mean and its 95% interval) per condition: bars, or curves over ``x`` for sweeps."""
     summaries = [r.summary() for r in results]
     minutes = [(s["mean_seconds"] or math.nan) / 60 for s in summaries]
-    errors = [(s["std_seconds"] or 0.0) / 60 for s in summaries]
+    bounds = [s["mean_interval"] or (s["mean_seconds"] or math.nan,) * 2 for s in summaries]
+    errors = np.array([[m - b[0] / 60, b[1] / 60 - m] for m, b in zip(minutes, bounds, strict=True)]).T
     if all(s["x"] is not None for s in summaries):
         for group in dict.fromkeys(s["group"] for s in summaries):
             rows = [i for i, s in enumerate(summaries) if s["group"] == group]
             ax.errorbar([summaries[i]["x"] for i in rows], [minutes[i] for i in rows],
-                        yerr=[errors[i] for i in rows], marker="o", capsize=3, label=group)
+                        yerr=errors[:, rows], marker="o", capsize=3, label=group)
         ax.set_xlabel(experiment.x_label)
         ax.legend()
     else:
         ax.bar(range(len(summaries)), minutes, yerr=errors, capsize=4, color="#4a6fa5")
         ax.set_xticks(range(len(summaries)), [s["label"] for s in summaries], rotation=15, ha="right",
                       fontsize=8)
-    ax.set_ylabel("learning time (simulated minutes)")
+    ax.set_ylabel("learning time (simulated minutes, mean, 95% CI)")
 
 
 def _plot_rewards(experiment: Experiment, results: list[ConditionResult], ax: Any) -> None:
@@ -388,7 +604,7 @@ ROUTES_001 = (("A", "B", "A"), ("C", "D", "C"), ("A", "D", "A"))
 """Three return trips across the ``field`` map (the paper's solid, dashed and dotted curves)."""
 
 
-def _fig3_001(experiment: Experiment, repeats: int, seed: int, progress: Callable[[str], None] | None) -> Report:
+def _fig3_001(experiment: Experiment, repeats: int, seed: int, progress: Progress | None) -> Report:
     """Experience increment over repeated trials from scratch, then after a disturbance (a noisy laser)."""
     trials, after = 15, 15
     curves: dict[str, list[list[float]]] = {}
@@ -409,7 +625,8 @@ def _fig3_001(experiment: Experiment, repeats: int, seed: int, progress: Callabl
                          "completed": [t.completed for t in runs], "categories": [t.categories for t in runs],
                          "resets": [t.resets for t in runs]})
             if progress is not None:
-                progress(f"{label} #{repeat + 1}: first trial {first[0].actions} actions, steady "
+                progress(len(rows), repeats * len(ROUTES_001),
+                         f"{label} #{repeat + 1}: first trial {first[0].actions} actions, steady "
                          f"{statistics.fmean(curve[trials - 5:trials]):.0f}%, after the disturbance "
                          f"{curve[trials]:.0f}% then {statistics.fmean(curve[-5:]):.0f}%; categories "
                          f"{first[-1].categories} then {second[-1].categories}")
@@ -446,29 +663,82 @@ def _fig3_001(experiment: Experiment, repeats: int, seed: int, progress: Callabl
     return Report("\n".join(lines) + "\n", data, draw)
 
 
+def _lambda_claims(label: str, lambdas: tuple[float, ...] = (0.1, 0.3, 0.5, 0.7, 0.8, 0.9)) -> tuple[Claim, ...]:
+    """The ``002`` Fig. 8: lambda 0.1 learns fastest, 0.5 slowest."""
+    fastest = [Claim("lambda 0.1 learns fastest", label.format(0.1), label.format(lam))
+               for lam in lambdas if lam != 0.1]
+    slowest = [Claim("lambda 0.5 learns slowest", label.format(lam), label.format(0.5)) for lam in lambdas
+               if lam not in (0.1, 0.5)]
+    return tuple(fastest + slowest)
+
+
 EXPERIMENTS: dict[str, Experiment] = {
     e.name: e for e in (
         Experiment("000-table1", "Wall following with a fixed state grid: learning time per algorithm",
                    "000 Table 1", _table1,
-                   "Fixed grid: the 002 paper's 320 hand-made states (the 000 paper used a 220-neuron SOM)."),
+                   "Rows without 'SOM': the 002 paper's 320 hand-made states; ', SOM': the 000 paper's fixed "
+                   "grid, a 220-neuron SOM (20 x 11) trained on 8 inverted sector minima read near the room's walls.",
+                   claims=_table1_claims()),
+        Experiment("000-table1-why", "Wall following, fixed grid: readings of what the 000 paper leaves open",
+                   "000 Table 1 (checks)", _table1_why,
+                   "Pessimistic start: every new cell of time-before-failure starts at -exp(-1/50) (fails at "
+                   "once) instead of 0 (never fails). 500-turn criterion: learned after 250 decisions without a "
+                   "failure and endless episodes (the 002 paper's criterion) instead of 2,000 turns.",
+                   claims=(Claim("time before failure is faster than Q-learning (500-turn criterion)",
+                                 "Time before failure, 500-turn criterion", "Q-learning, 500-turn criterion"),
+                           Claim("time before failure is as fast as Naive Q(lambda) (500-turn criterion)",
+                                 "Time before failure, 500-turn criterion", "Naive Q(lambda), 500-turn criterion",
+                                 "similar"))),
         Experiment("000-fig2", "Wall following, Naive Q(lambda) + Fuzzy ART: learning time against vigilance",
                    "000 Fig. 2", _fig2, "No CC: the inputs as they are (raw); normalised inputs (a / |a|) lose the "
                    "distance to the wall and never learned. Paper: valid range about [0.900, 0.950], best about "
-                   "0.9125; complement coding helps away from the best vigilance.", "vigilance"),
+                   "0.9125; complement coding helps away from the best vigilance.", "vigilance",
+                   claims=(Claim("complement coding does not change the time at the best vigilance",
+                                 "rho 0.9125 CC", "rho 0.9125 no CC", "similar"),
+                           Claim("complement coding helps away from the best vigilance", "rho 0.85 CC",
+                                 "rho 0.85 no CC"),
+                           Claim("complement coding helps away from the best vigilance", "rho 0.95 CC",
+                                 "rho 0.95 no CC"))),
         Experiment("000-table2", "Door traversal, Naive Q(lambda): fixed grid against Fuzzy ART",
-                   "000 Table 2", _table2, "Learned: 10 traversals in a row; the paper's fixed states are a SOM.",
-                   success_label="Greedy: doors passed"),
+                   "000 Table 2", _table2, "Learned: 10 traversals in a row. SOM: the wall-following SOM of "
+                   "000-table1 (the paper used the same one); fixed grid: 8 sectors near/far, 256 states.",
+                   success_label="Greedy: doors passed",
+                   claims=(Claim("181 beams with CC learn faster than 8 sectors with CC", "Fuzzy ART, 181 beams, CC",
+                                 "Fuzzy ART, 8 sectors, CC"),
+                           Claim("8 sectors: Fuzzy ART with CC is equivalent to the SOM", "Fuzzy ART, 8 sectors, CC",
+                                 "SOM, 8 sectors", "similar"),
+                           Claim("181 beams: CC learns faster than no CC", "Fuzzy ART, 181 beams, CC",
+                                 "Fuzzy ART, 181 beams, no CC"))),
         Experiment("001-fig3", "Goal seeking, Fuzzy ART + associative memory: experience over trials",
                    "001 Fig. 3", notes="Paper: after an unstable start (X) the increment settles at a steady "
                    "level (Y); again after a disturbance, with more perceptual categories.", runner=_fig3_001),
         Experiment("002-table1", "Wall following, SARSA(lambda): the room against the irregular cave",
-                   "002 Table 1", _table1_002),
-        Experiment("002-table2", "Wall following, SARSA(lambda): state space size", "002 Table 2", _table2_002),
-        Experiment("002-table3", "Wall following, SARSA(lambda): action set", "002 Table 3", _table3_002),
-        Experiment("002-table4", "Wall following, SARSA(lambda): reward function", "002 Table 4", _table4_002),
+                   "002 Table 1", _table1_002, claims=(Claim("the room is learned faster than the cave", "room",
+                                                             "cave"),)),
+        Experiment("002-table2", "Wall following, SARSA(lambda): state space size", "002 Table 2", _table2_002,
+                   claims=(Claim("4096 states learn about as fast as 320 (6:30 against 7:06)", "4096 states",
+                                 "320 states (default)", "similar"),)),
+        Experiment("002-table3", "Wall following, SARSA(lambda): action set", "002 Table 3", _table3_002,
+                   claims=(Claim("8 actions learn faster than 6", "8 actions (default)", "6 actions"),)),
+        Experiment("002-table4", "Wall following, SARSA(lambda): reward function", "002 Table 4", _table4_002,
+                   claims=(Claim("{-1, 0} learns faster than {-1, 0, +1}", "{-1, 0} (default)", "{-1, 0, +1}"),
+                           Claim("{-1, 0, 0.5, 1} learns faster than {-1, 0, +1}", "{-1, 0, 0.5, 1}",
+                                 "{-1, 0, +1}"),
+                           Claim("{-1, 0} learns faster than {-1, 0, 0.5, 1}", "{-1, 0} (default)",
+                                 "{-1, 0, 0.5, 1}"))),
         Experiment("002-fig8", "Wall following, SARSA(lambda): the effect of lambda", "002 Fig. 8",
                    _fig8_002, "Paper: lambda 0.1 learned fastest and 0.5 slowest (average reward).", "lambda",
-                   plot_rewards=True),
+                   plot_rewards=True, claims=_lambda_claims("lambda {}")),
+        Experiment("002-criterion", "Wall following, SARSA(lambda), under the 002 paper's own learned criterion",
+                   "002 (checks)", _criterion_002, "Learned: 250 decisions (500 turns, 50 s) without a failure; "
+                   "episodes last until a failure (the paper's Section II.A.5), instead of 2,000 turns and "
+                   "500-turn episodes.",
+                   claims=(Claim("8 actions learn faster than 6", "default (SARSA 0.8, 8 actions)", "6 actions"),
+                           Claim("the room is learned faster than the cave", "default (SARSA 0.8, 8 actions)",
+                                 "cave"),
+                           Claim("{-1, 0} learns faster than {-1, 0, +1}", "default (SARSA 0.8, 8 actions)",
+                                 "{-1, 0, +1}"),
+                           *_lambda_claims("lambda {}", (0.1, 0.5, 0.9)))),
     )
 }
 """The experiments ``tankarena experiment`` runs, by name."""

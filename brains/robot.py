@@ -2,11 +2,11 @@
 
 A learner sees the task through three pieces: a *perception* turns the environment's laser readings into a
 vector (8 inverted sector minima, all 181 inverted beams, the ``002`` paper's sectors and wall angle); a
-*state builder* turns that vector into a table row (a fixed :class:`~brains.grid.GridStates`, or a
-:class:`~brains.fuzzy_art.FuzzyART` that starts empty and grows); a :class:`~brains.tabular.TabularLearner`
-picks and learns the actions. Any perception goes with any state builder and any update rule, so the ``000``
-paper's "Naive Q(lambda) + Fuzzy ART" is ``Agent(SectorInputs(8), ArtStates(...), TabularLearner(...,
-TraceSettings("naive")))``.
+*state builder* turns that vector into a table row (a fixed :class:`~brains.grid.GridStates`, a trained
+:mod:`brains.som` map, or a :class:`~brains.fuzzy_art.FuzzyART` that starts empty and grows); a
+:class:`~brains.tabular.TabularLearner` picks and learns the actions. Any perception goes with any state
+builder and any update rule, so the ``000`` paper's "Naive Q(lambda) + Fuzzy ART" is ``Agent(SectorInputs(8),
+ArtStates(...), TabularLearner(..., TraceSettings("naive")))``.
 
 :func:`train` runs an agent online until a :class:`LearnedCriterion` holds (the papers' learning time) or a
 turn budget is spent, and reports a :class:`LearningRun`; :func:`evaluate` runs the greedy policy.
@@ -23,6 +23,7 @@ from arena.envs.tasks import TANK_LENGTH, TankTaskEnv, WallFollowingEnv
 from arena.sensors import sector_minima
 from brains.fuzzy_art import FuzzyART, FuzzyArtSettings
 from brains.grid import GridStates
+from brains.som import SelfOrganisingMap
 from brains.tabular import EpsilonSchedule, TabularLearner
 
 
@@ -92,6 +93,20 @@ class GridBuilder:
 
     def state(self, inputs: np.ndarray) -> int:
         return self.grid.index(inputs)
+
+
+@dataclass
+class SomStates:
+    """A trained, fixed self-organising map as a state builder: the best-matching neuron is the state."""
+
+    som: SelfOrganisingMap
+
+    @property
+    def n_states(self) -> int:
+        return self.som.n_states
+
+    def state(self, inputs: np.ndarray) -> int:
+        return self.som.winner(inputs)
 
 
 @dataclass

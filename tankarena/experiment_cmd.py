@@ -2,36 +2,62 @@
 
 from __future__ import annotations
 
+import os
+import time
 from pathlib import Path
 from typing import Annotated
 
 import typer
+from rich.console import Console
+from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
 
 from tankarena.common import echo_markdown, fail
 
 
 def experiment(
-    name: Annotated[str, typer.Argument(help="The experiment, e.g. 000-table1; 'list' shows them all.")],
+    name: Annotated[str, typer.Argument(help="The experiment, e.g. 000-table1; 'list' shows them all; several "
+                                             "joined by commas, or 'all', run in turn, each into OUT/NAME.")],
     repeats: Annotated[int, typer.Option("--repeats", "-r", help="Runs per condition (seeds S, S+1, ...).")] = 3,
     seed: Annotated[int, typer.Option("--seed", "-s", help="First seed.")] = 0,
     out: Annotated[Path | None, typer.Option(help="Directory for results.json, table.md and plot.png "
                                                   "\\[default: results/experiments/NAME].", show_default=False)] = None,
+    workers: Annotated[int, typer.Option("--workers", "-w", help="Processes running repeats side by side "
+                                                                 "\\[default: the machine's cores].",
+                                         show_default=False)] = 0,
 ) -> None:
     """Run one of the robot-learning papers' experiments; print its table next to the paper's numbers."""
     from brains.papers import EXPERIMENTS, run, write_outputs
 
     if name == "list":
         for key, exp in EXPERIMENTS.items():
-            typer.echo(f"{key:<12} {exp.paper}: {exp.title}")
+            typer.echo(f"{key:<15} {exp.paper}: {exp.title}")
         return
-    if name not in EXPERIMENTS:
-        fail(f"no experiment {name!r}; choose one of {', '.join(EXPERIMENTS)} "
-             "('tankarena experiment list' describes them)")
+    names = list(EXPERIMENTS) if name == "all" else name.split(",")
+    for key in names:
+        if key not in EXPERIMENTS:
+            fail(f"no experiment {key!r}; choose one of {', '.join(EXPERIMENTS)} or all "
+                 "('tankarena experiment list' describes them)")
     if repeats < 1:
         fail(f"--repeats must be at least 1, not {repeats}")
-    chosen = EXPERIMENTS[name]
-    directory = out if out is not None else Path("results") / "experiments" / name
-    report = run(chosen, repeats, seed, progress=lambda line: typer.echo(line, err=True))
-    paths = write_outputs(chosen, report, directory)
-    echo_markdown(paths[1].read_text())
-    typer.echo(f"wrote {', '.join(str(p) for p in paths)}")
+    if workers < 0:
+        fail(f"--workers must be at least 1 (0: one per core), not {workers}")
+    workers = workers or os.cpu_count() or 1
+    base = out if out is not None else Path("results") / "experiments"
+    started = time.monotonic()
+    for key in names:
+        chosen = EXPERIMENTS[key]
+        directory = base / key if len(names) > 1 or out is None else base
+        with Progress(TextColumn(f"{key}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
+                      TextColumn("left"), TimeRemainingColumn(), TextColumn("{task.description}"),
+                      console=Console(stderr=True), transient=False) as bar:
+            task = bar.add_task("", total=None)
+
+            def advance(done: int, total: int, message: str, bar: Progress = bar, task: int = task) -> None:
+                bar.update(task, completed=done, total=total, description=message[:60])
+
+            report = run(chosen, repeats, seed, progress=advance, workers=workers)
+        paths = write_outputs(chosen, report, directory)
+        echo_markdown(paths[1].read_text())
+        typer.echo(f"wrote {', '.join(str(p) for p in paths)}")
+    typer.echo(f"{len(names)} experiment(s), {repeats} repeats, {workers} worker(s): "
+               f"{time.monotonic() - started:.0f} s wall-clock", err=True)
