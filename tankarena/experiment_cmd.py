@@ -44,16 +44,21 @@ def experiment(
     workers = workers or os.cpu_count() or 1
     base = out if out is not None else Path("results") / "experiments"
     started = time.monotonic()
+    console = Console(stderr=True)
     for key in names:
         chosen = EXPERIMENTS[key]
         directory = base / key if len(names) > 1 or out is None else base
         with Progress(TextColumn(f"{key}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
                       TextColumn("left"), TimeRemainingColumn(), TextColumn("{task.description}"),
-                      console=Console(stderr=True), transient=False) as bar:
+                      console=console, transient=False) as bar:
             task = bar.add_task("", total=None)
 
-            def advance(done: int, total: int, message: str, bar: Progress = bar, task: int = task) -> None:
+            def advance(done: int, total: int, message: str, bar: Progress = bar, task: int = task,
+                        key: str = key) -> None:
                 bar.update(task, completed=done, total=total, description=message[:60])
+                if not console.is_terminal:  # a log: one line per run instead of a redrawn bar
+                    elapsed = time.monotonic() - started
+                    typer.echo(f"{key} [{done}/{total}] {elapsed:.0f} s: {message}", err=True)
 
             report = run(chosen, repeats, seed, progress=advance, workers=workers)
         paths = write_outputs(chosen, report, directory)
