@@ -78,8 +78,16 @@ far, 256 states (the ``000`` paper's SOM had 221)."""
 
 PAPER_CRITERION_002 = LearnedCriterion(turns_without_failure=500, budget=150_000)
 """The ``002`` paper's learned criterion: 250 steps (decisions, 500 turns here) without a failure."""
+KINEMATICS_CRITERION = LearnedCriterion(turns_without_failure=1000, budget=200_000)
+"""250 steps of 4 turns (:data:`PAPER_KINEMATICS_002`) without a failure."""
 PAPER_TASK_002 = WallFollowing(max_turns=None)
 """The ``002`` paper's episodes: they last until a failure."""
+PAPER_KINEMATICS_002 = replace(PAPER_TASK_002, actions=paper_actions(speed=1.0), turns_per_action=4,
+                               seconds_per_turn=0.163 / 4)
+"""The ``002`` robot's geometry in tank units: 0.3 m/s and 180 deg/s give a turning radius of 0.2 robot lengths
+(a 0.45 m Pioneer); at 4 px/turn Robocode's top turn rate (7 deg/turn) gives 0.9 tank lengths, at 1 px/turn
+(9.25 deg/turn) 0.17. Its step is 0.163 s (2,616 steps in 7:06) and 4 px (0.11 lengths): 4 turns of 1 px, 37
+degrees at the top rate (the paper's 29)."""
 
 Setup = tuple[TankTaskEnv, Agent, LearnedCriterion]
 Progress = Callable[[int, int, str], None]
@@ -348,7 +356,12 @@ def _criterion_002() -> list[Condition]:
             row("4096 states", {"time": "6:30"}, states="grid4096"),
             row("{-1, 0, +1}", {"time": "23:03"}, replace(PAPER_TASK_002, reward="plus")),
             row("{-1, 0, 0.5, 1}", {"time": "9:13"}, replace(PAPER_TASK_002, reward="graded")),
-            *[row(f"lambda {lam}", {}, trace_decay=lam) for lam in (0.1, 0.5, 0.9)]]
+            *[row(f"lambda {lam}", {}, trace_decay=lam) for lam in (0.1, 0.5, 0.9)],
+            Condition("paper's kinematics, 8 actions", _wall(_wall_agent(_sarsa()), PAPER_KINEMATICS_002,
+                                                             KINEMATICS_CRITERION), {"time": "7:06", "steps": "2616"}),
+            Condition("paper's kinematics, 6 actions",
+                      _wall(_wall_agent(_sarsa()), replace(PAPER_KINEMATICS_002, actions=paper_actions(1.0, 6)),
+                            KINEMATICS_CRITERION), {"time": "14:10", "steps": "5674"})]
 
 
 def clock(seconds: float) -> str:
@@ -732,12 +745,16 @@ EXPERIMENTS: dict[str, Experiment] = {
         Experiment("002-criterion", "Wall following, SARSA(lambda), under the 002 paper's own learned criterion",
                    "002 (checks)", _criterion_002, "Learned: 250 decisions (500 turns, 50 s) without a failure; "
                    "episodes last until a failure (the paper's Section II.A.5), instead of 2,000 turns and "
-                   "500-turn episodes.",
+                   "500-turn episodes. Paper's kinematics: 1 px/turn, 4 turns a step, 0.041 s a turn (its turning "
+                   "radius and step in robot lengths, its 0.163 s step; see PAPER_KINEMATICS_002), learned "
+                   "after 250 steps (1,000 turns) without a failure.",
                    claims=(Claim("8 actions learn faster than 6", "default (SARSA 0.8, 8 actions)", "6 actions"),
                            Claim("the room is learned faster than the cave", "default (SARSA 0.8, 8 actions)",
                                  "cave"),
                            Claim("{-1, 0} learns faster than {-1, 0, +1}", "default (SARSA 0.8, 8 actions)",
                                  "{-1, 0, +1}"),
+                           Claim("8 actions learn faster than 6 (the paper's kinematics)",
+                                 "paper's kinematics, 8 actions", "paper's kinematics, 6 actions"),
                            *_lambda_claims("lambda {}", (0.1, 0.5, 0.9)))),
     )
 }
