@@ -662,6 +662,24 @@ def _fig3_001(experiment: Experiment, repeats: int, seed: int, progress: Progres
               f"N_n the actions of trial n. Disturbance after trial 15: the laser gets Gaussian noise of "
               f"{DISTURBANCE_NOISE:g} px. Stuck: trials not done in 6,000 turns (oscillating in front of an "
               "obstacle, the paper's Fig. 4). " + experiment.notes]
+    lines += ["", "| Route | Steady gain, trials 11-15 [95% CI] | Claim: a positive steady level | Gain after the "
+              "disturbance, trials 26-30 [95% CI] | Claim: recovers (26-30 above trial 16) |", "|---|---|---|---|---|"]
+    claims = []
+    for label, runs in curves.items():
+        before = [statistics.fmean(c[10:15]) for c in runs]
+        later = [statistics.fmean(c[-5:]) for c in runs]
+        first_after = [c[trials] for c in runs]
+        low_high = mean_interval(before)
+        later_interval = mean_interval(later)
+        positive = "supported" if low_high is not None and low_high[0] > 0 else "not shown"
+        recovery = mann_whitney(later, first_after, "greater").p
+        claims.append({"route": label, "steady": statistics.fmean(before), "steady_interval": low_high,
+                       "after": statistics.fmean(later), "after_interval": later_interval, "recovery_p": recovery})
+        lines.append(f"| {label} | {statistics.fmean(before):.0f}% {_interval(low_high, '{:.0f}%'.format)} | "
+                     f"{positive} | {statistics.fmean(later):.0f}% {_interval(later_interval, '{:.0f}%'.format)} | "
+                     f"{'supported' if recovery < 0.05 else 'not shown'} (one-sided U, p = {recovery:.3f}) |")
+    lines += ["", "Means over the repeats with 95% bootstrap intervals; positive steady level: the interval's lower "
+              "end above 0."]
 
     def draw(ax: Any) -> None:
         for label, runs in curves.items():
@@ -672,7 +690,7 @@ def _fig3_001(experiment: Experiment, repeats: int, seed: int, progress: Progres
         ax.legend()
 
     data = {"experiment": experiment.name, "paper": experiment.paper, "repeats": repeats, "seed": seed,
-            "runs": rows}
+            "runs": rows, "claims": claims}
     return Report("\n".join(lines) + "\n", data, draw)
 
 
