@@ -33,6 +33,7 @@ from arena.envs.tasks import (
     WallFollowingEnv,
     paper_actions,
 )
+from arena.maps import Map, StartArea, resolve_map
 from arena.sensors import sector_minima
 from brains.assoc_memory import ReactiveNavigator, navigator_actions, run_trials
 from brains.fuzzy_art import FuzzyArtSettings
@@ -343,6 +344,13 @@ def _fig8_002() -> list[Condition]:
             for lam in (0.1, 0.3, 0.5, 0.7, 0.8, 0.9)]
 
 
+def _one_start() -> Map:
+    """The room with a single start, 60 px from its west wall heading north (the wall on the left), as the
+    ``002`` paper resets its robot "to the start point"."""
+    room = resolve_map("room")
+    return replace(room, starts=(StartArea(60.0, 200.0, 60.0, 200.0),), start_headings=(0.0, 0.0))
+
+
 def _criterion_002() -> list[Condition]:
     """The ``002`` set-ups under its own learned criterion: 250 steps without a failure, endless episodes."""
     def row(label: str, paper: dict[str, str], task: WallFollowing = PAPER_TASK_002, states: str = "grid320",
@@ -353,6 +361,7 @@ def _criterion_002() -> list[Condition]:
             row("6 actions", {"time": "14:10", "steps": "5674"},
                 replace(PAPER_TASK_002, actions=paper_actions(count=6))),
             row("cave", {"time": "9:13"}, replace(PAPER_TASK_002, map="cave")),
+            row("one start point", {"time": "7:06", "steps": "2616"}, replace(PAPER_TASK_002, map=_one_start())),
             row("4096 states", {"time": "6:30"}, states="grid4096"),
             row("{-1, 0, +1}", {"time": "23:03"}, replace(PAPER_TASK_002, reward="plus")),
             row("{-1, 0, 0.5, 1}", {"time": "9:13"}, replace(PAPER_TASK_002, reward="graded")),
