@@ -487,8 +487,8 @@ def table(experiment: Experiment, results: list[ConditionResult], seconds_per_tu
     """A markdown table: our learning time (mean with its 95% interval, deviation, median), learned share with
     its 95% interval, decisions and states, the paper's numbers; then the paper's claims, tested."""
     paper_columns = list(dict.fromkeys(k for r in results for k in r.condition.paper))
-    head = ["Condition", "Learned [95% CI]", "Learning time", "[95% CI]", "Std. deviation", "Median", "Decisions",
-            "States", experiment.success_label, "without collision", *[f"Paper: {c}" for c in paper_columns]]
+    head = ["Condition", "Learned [95% CI]", "Learning time [95% CI]", "SD", "Median", "Steps", "States",
+            "Greedy: ok / no collision", *[f"Paper: {c}" for c in paper_columns]]
     lines = [f"**{experiment.paper}: {experiment.title}**", "", "| " + " | ".join(head) + " |",
              "|" + "---|" * len(head)]
     for result in results:
@@ -498,18 +498,19 @@ def table(experiment: Experiment, results: list[ConditionResult], seconds_per_tu
         std = clock(s["std_seconds"]) if s["std_seconds"] is not None else "NA"
         median = clock(s["median_seconds"]) if s["median_seconds"] is not None else "NA"
         decisions = f"{s['mean_decisions']:.0f}" if s["mean_decisions"] is not None else "NA"
-        success = f"{100 * s['greedy_success']:.0f}%" if s["greedy_success"] is not None else "-"
-        safe = f"{100 * s['greedy_collision_free']:.0f}%" if s["greedy_collision_free"] is not None else "-"
-        cells = [s["label"], f"{s['learned']}/{s['runs']} [{100 * low:.0f}%, {100 * high:.0f}%]", mean,
-                 _interval(s["mean_interval"]), std, median, decisions, f"{s['mean_states']:.1f}", success, safe,
-                 *[result.condition.paper.get(c, "") for c in paper_columns]]
+        greedy = (f"{100 * s['greedy_success']:.0f}% / {100 * s['greedy_collision_free']:.0f}%"
+                  if s["greedy_success"] is not None else "-")
+        cells = [s["label"], f"{s['learned']}/{s['runs']} [{100 * low:.0f}%, {100 * high:.0f}%]",
+                 f"{mean} {_interval(s['mean_interval'])}", std, median, decisions, f"{s['mean_states']:.1f}",
+                 greedy, *[result.condition.paper.get(c, "") for c in paper_columns]]
         lines.append("| " + " | ".join(cells) + " |")
     lines.append("")
-    lines.append(f"Learning time: simulated time to the learned criterion ({seconds_per_turn} s per turn), mean "
-                 "over the runs that learned, with a 95% percentile-bootstrap interval of that mean; learned share "
-                 "with Wilson's 95% interval; decisions: actions chosen until learned (the 002 paper's steps). "
-                 "Greedy: the learned policy without exploration or learning from new random starts (wall "
-                 "following: 5 runs of 2,000 turns; doors: 20 starts), averaged over the runs that learned. "
+    lines.append(f"Learning time: simulated time to the learned criterion ({seconds_per_turn} s per turn unless a "
+                 "row says otherwise), mean over the runs that learned, with a 95% percentile-bootstrap interval "
+                 "of that mean; SD their standard deviation; learned share with Wilson's 95% interval; steps: "
+                 "decisions until learned (the 002 paper's steps). Greedy: the learned policy without exploration "
+                 f"or learning from new random starts, ok = {experiment.success_label.removeprefix('Greedy: ')} "
+                 "(wall following: 5 runs of 2,000 turns; doors: 20 starts), averaged over the runs that learned. "
                  + experiment.notes)
     claims = claim_rows(experiment, results)
     if claims:
@@ -559,10 +560,32 @@ def run(experiment: Experiment, repeats: int, seed: int, progress: Progress | No
         return experiment.runner(experiment, repeats, seed, progress)
     results = run_experiment(experiment, repeats, seed, progress, workers)
     data = {"experiment": experiment.name, "paper": experiment.paper, "repeats": repeats, "seed": seed,
-            "conditions": [{**r.summary(), "runs": [run.to_dict() for run in r.runs]} for r in results],
+            "conditions": [{**r.summary(), "runs": [run.to_dict() for run in r.runs],
+                            "greedy_runs": r.greedy_success, "greedy_collision_free_runs": r.greedy_collision_free}
+                           for r in results],
             "claims": claim_rows(experiment, results)}
+    return _report(experiment, results, data)
+
+
+def _report(experiment: Experiment, results: list[ConditionResult], data: dict[str, Any]) -> Report:
     draw = _plot_rewards if experiment.plot_rewards else _plot_times
     return Report(table(experiment, results), data, lambda ax: draw(experiment, results, ax))
+
+
+def rerender(experiment: Experiment, data: dict[str, Any]) -> Report:
+    """The table and plot again from a ``results.json`` that :func:`run` wrote (no training); a file from before
+    the greedy shares were kept per run stands each condition's mean in for its runs."""
+    by_label = {c.label: c for c in experiment.conditions()}
+    results = []
+    for row in data["conditions"]:
+        runs = [LearningRun(**run) for run in row["runs"]]
+        greedy = row.get("greedy_runs", [row["greedy_success"]] if row["greedy_success"] is not None else [])
+        safe = row.get("greedy_collision_free_runs",
+                       [row["greedy_collision_free"]] if row["greedy_collision_free"] is not None else [])
+        condition = by_label.get(row["label"], Condition(row["label"], lambda: None, row.get("paper", {}),  # type: ignore[arg-type,return-value]
+                                                         row.get("x"), row.get("group", "")))
+        results.append(ConditionResult(condition, runs, greedy, safe))
+    return _report(experiment, results, {**data, "claims": claim_rows(experiment, results)})
 
 
 def write_outputs(experiment: Experiment, report: Report, out: Path) -> list[Path]:

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import os
 import time
 from pathlib import Path
@@ -24,9 +25,11 @@ def experiment(
     workers: Annotated[int, typer.Option("--workers", "-w", help="Processes running repeats side by side "
                                                                  "\\[default: the machine's cores].",
                                          show_default=False)] = 0,
+    retable: Annotated[bool, typer.Option("--retable", help="Train nothing: redraw the table and plot from the "
+                                                           "results.json already in the output directory.")] = False,
 ) -> None:
     """Run one of the robot-learning papers' experiments; print its table next to the paper's numbers."""
-    from brains.papers import EXPERIMENTS, run, write_outputs
+    from brains.papers import EXPERIMENTS, rerender, run, write_outputs
 
     if name == "list":
         for key, exp in EXPERIMENTS.items():
@@ -48,6 +51,15 @@ def experiment(
     for key in names:
         chosen = EXPERIMENTS[key]
         directory = base / key if len(names) > 1 or out is None else base
+        if retable:
+            if chosen.runner is not None:
+                fail(f"--retable redraws the trained conditions' tables; {key} has a runner of its own: rerun it")
+            if not (directory / "results.json").exists():
+                fail(f"--retable: no {directory / 'results.json'}; run the experiment first")
+            report = rerender(chosen, json.loads((directory / "results.json").read_text()))
+            paths = write_outputs(chosen, report, directory)
+            echo_markdown(paths[1].read_text())
+            continue
         with Progress(TextColumn(f"{key}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
                       TextColumn("left"), TimeRemainingColumn(), TextColumn("{task.description}"),
                       console=console, transient=False) as bar:

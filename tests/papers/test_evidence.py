@@ -182,3 +182,16 @@ def test_claims_are_tested_and_given_a_verdict_in_the_table() -> None:
     text = table(experiment, [fast, slow])
     assert "| slow | 8/10 [49%, 94%] |" in text  # not learned at the budget: the Wilson interval of 8 of 10
     assert "fast is faster (fast vs slow)" in text and "supported" in text
+
+
+def test_a_results_file_redraws_the_same_table(tmp_path) -> None:  # noqa: ANN001 - pytest fixture
+    import json
+
+    from brains.papers import rerender, run, write_outputs
+    from tests.papers.test_tasks import tiny_experiment
+
+    tiny = tiny_experiment()
+    report = run(tiny, repeats=2, seed=0)
+    write_outputs(tiny, report, tmp_path)
+    again = rerender(tiny, json.loads((tmp_path / "results.json").read_text()))
+    assert again.table == report.table
