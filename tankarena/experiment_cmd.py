@@ -5,14 +5,18 @@ from __future__ import annotations
 import json
 import os
 import time
+from dataclasses import replace
 from pathlib import Path
-from typing import Annotated
+from typing import TYPE_CHECKING, Annotated
 
 import typer
 from rich.console import Console
 from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
 
 from tankarena.common import echo_markdown, fail
+
+if TYPE_CHECKING:
+    from brains.papers import Experiment
 
 
 def experiment(
@@ -25,6 +29,8 @@ def experiment(
     workers: Annotated[int, typer.Option("--workers", "-w", help="Processes running repeats side by side "
                                                                  "\\[default: the machine's cores].",
                                          show_default=False)] = 0,
+    only: Annotated[str | None, typer.Option("--only", help="Run only the conditions whose label contains one of "
+                                                           "these comma-separated texts.", show_default=False)] = None,
     retable: Annotated[bool, typer.Option("--retable", help="Train nothing: redraw the table and plot from the "
                                                            "results.json already in the output directory.")] = False,
 ) -> None:
@@ -50,6 +56,8 @@ def experiment(
     console = Console(stderr=True)
     for key in names:
         chosen = EXPERIMENTS[key]
+        if only is not None:
+            chosen = _only(chosen, only.split(","))
         directory = base / key if len(names) > 1 or out is None else base
         if retable:
             if chosen.runner is not None:
@@ -78,3 +86,13 @@ def experiment(
         typer.echo(f"wrote {', '.join(str(p) for p in paths)}")
     typer.echo(f"{len(names)} experiment(s), {repeats} repeats, {workers} worker(s): "
                f"{time.monotonic() - started:.0f} s wall-clock", err=True)
+
+
+def _only(chosen: Experiment, texts: list[str]) -> Experiment:
+    """The experiment with only the conditions whose label contains one of ``texts``."""
+    every = chosen.conditions()
+    rows = [c for c in every if any(t and t in c.label for t in texts)]
+    if not rows:
+        fail(f"--only {','.join(texts)}: no condition of {chosen.name} matches; its conditions are "
+             f"{'; '.join(c.label for c in every)}")
+    return replace(chosen, conditions=lambda: rows)
