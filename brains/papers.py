@@ -149,8 +149,9 @@ class Experiment:
     """Plot the mean reward per window of decisions against learning time (the ``002`` Fig. 8) instead."""
     success_label: str = "Greedy: 2,000 turns without failure"
     """What the greedy test after learning counts as a success (the table's column)."""
-    runner: Callable[[Experiment, int, int, Progress | None], Report] | None = None
-    """Runs the experiment itself (``repeats``, ``seed``, ``progress``) instead of training ``conditions``."""
+    runner: Callable[[Experiment, int, int, Progress | None, int], Report] | None = None
+    """Runs the experiment itself (``repeats``, ``seed``, ``progress``, ``workers``) instead of training
+    ``conditions``."""
     claims: tuple[Claim, ...] = ()
     """The paper's ordering claims, tested on the learning times."""
 
@@ -557,7 +558,7 @@ def run(experiment: Experiment, repeats: int, seed: int, progress: Progress | No
         workers: int = 1) -> Report:
     """Run an experiment and report its table, data and plot."""
     if experiment.runner is not None:
-        return experiment.runner(experiment, repeats, seed, progress)
+        return experiment.runner(experiment, repeats, seed, progress, workers)
     results = run_experiment(experiment, repeats, seed, progress, workers)
     data = {"experiment": experiment.name, "paper": experiment.paper, "repeats": repeats, "seed": seed,
             "conditions": [{**r.summary(), "runs": [run.to_dict() for run in r.runs],
@@ -649,32 +650,51 @@ ROUTES_001 = (("A", "B", "A"), ("C", "D", "C"), ("A", "D", "A"))
 """Three return trips across the ``field`` map (the paper's solid, dashed and dotted curves)."""
 
 
-def _fig3_001(experiment: Experiment, repeats: int, seed: int, progress: Progress | None) -> Report:
+FIG3_TRIALS = 15
+"""Trials before the ``001`` disturbance, and again after it."""
+
+
+def _fig3_job(route: tuple[str, ...], repeat: int, seed: int) -> dict[str, Any]:
+    """One ``001`` repeat on one route: 15 trials from scratch, then 15 with a noisy laser."""
+    task = GoalSeeking(actions=navigator_actions(), route=route)
+    env = GoalSeekingEnv(task)
+    navigator = ReactiveNavigator(env)
+    first = run_trials(env, navigator, FIG3_TRIALS, seed=seed + repeat)
+    disturbed = GoalSeekingEnv(replace(task, laser=replace(task.laser, noise=DISTURBANCE_NOISE)))
+    runs = first + run_trials(disturbed, navigator, FIG3_TRIALS, seed=seed + 1000 + repeat)
+    return {"route": "-".join(route), "repeat": repeat, "actions": [t.actions for t in runs],
+            "completed": [t.completed for t in runs], "categories": [t.categories for t in runs],
+            "resets": [t.resets for t in runs]}
+
+
+def _fig3_001(experiment: Experiment, repeats: int, seed: int, progress: Progress | None,
+              workers: int = 1) -> Report:
     """Experience increment over repeated trials from scratch, then after a disturbance (a noisy laser)."""
-    trials, after = 15, 15
+    trials = after = FIG3_TRIALS
+    jobs = [(route, repeat) for route in ROUTES_001 for repeat in range(repeats)]
+    rows: list[dict[str, Any]] = []
+
+    def finished(row: dict[str, Any]) -> None:
+        rows.append(row)
+        if progress is not None:
+            curve = [100.0 * (1.0 - a / row["actions"][0]) for a in row["actions"]]
+            progress(len(rows), len(jobs),
+                     f"{row['route']} #{row['repeat'] + 1}: first trial {row['actions'][0]} actions, steady "
+                     f"{statistics.fmean(curve[trials - 5:trials]):.0f}%, after the disturbance "
+                     f"{curve[trials]:.0f}% then {statistics.fmean(curve[-5:]):.0f}%; categories "
+                     f"{row['categories'][trials - 1]} then {row['categories'][-1]}")
+
+    if workers > 1:
+        with ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context("fork")) as pool:
+            for future in as_completed([pool.submit(_fig3_job, route, repeat, seed) for route, repeat in jobs]):
+                finished(future.result())
+    else:
+        for route, repeat in jobs:
+            finished(_fig3_job(route, repeat, seed))
+    rows.sort(key=lambda r: (ROUTES_001.index(tuple(r["route"].split("-"))), r["repeat"]))
     curves: dict[str, list[list[float]]] = {}
-    rows = []
-    for route in ROUTES_001:
-        label = "-".join(route)
-        for repeat in range(repeats):
-            env = GoalSeekingEnv(GoalSeeking(actions=navigator_actions(), route=route))
-            navigator = ReactiveNavigator(env)
-            first = run_trials(env, navigator, trials, seed=seed + repeat)
-            task = GoalSeeking(actions=navigator_actions(), route=route)
-            disturbed = GoalSeekingEnv(replace(task, laser=replace(task.laser, noise=DISTURBANCE_NOISE)))
-            second = run_trials(disturbed, navigator, after, seed=seed + 1000 + repeat)
-            runs = first + second
-            curve = [100.0 * (1.0 - t.actions / first[0].actions) for t in runs]
-            curves.setdefault(label, []).append(curve)
-            rows.append({"route": label, "repeat": repeat, "actions": [t.actions for t in runs],
-                         "completed": [t.completed for t in runs], "categories": [t.categories for t in runs],
-                         "resets": [t.resets for t in runs]})
-            if progress is not None:
-                progress(len(rows), repeats * len(ROUTES_001),
-                         f"{label} #{repeat + 1}: first trial {first[0].actions} actions, steady "
-                         f"{statistics.fmean(curve[trials - 5:trials]):.0f}%, after the disturbance "
-                         f"{curve[trials]:.0f}% then {statistics.fmean(curve[-5:]):.0f}%; categories "
-                         f"{first[-1].categories} then {second[-1].categories}")
+    for row in rows:
+        curves.setdefault(row["route"], []).append([100.0 * (1.0 - a / row["actions"][0]) for a in row["actions"]])
     head = ["Route", "N0 (actions)", "Trial 2", "Trial 5", "Steady (trials 11-15)", "First after disturbance",
             "Steady after (26-30)", "Categories before", "after", "Stuck trials"]
     lines = [f"**{experiment.paper}: {experiment.title}**", "", "| " + " | ".join(head) + " |",
