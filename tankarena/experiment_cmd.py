@@ -84,8 +84,9 @@ def experiment(
         paths = write_outputs(chosen, report, directory)
         echo_markdown(paths[1].read_text())
         typer.echo(f"wrote {', '.join(str(p) for p in paths)}")
-    typer.echo(f"{len(names)} experiment(s), {repeats} repeats, {workers} worker(s): "
-               f"{time.monotonic() - started:.0f} s wall-clock", err=True)
+    if not retable:
+        typer.echo(f"{len(names)} experiment(s), {repeats} repeats, {workers} worker(s): "
+                   f"{time.monotonic() - started:.0f} s wall-clock", err=True)
 
 
 def _only(chosen: Experiment, texts: list[str]) -> Experiment:
