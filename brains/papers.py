@@ -266,9 +266,13 @@ def _table1_claims() -> tuple[Claim, ...]:
 def _table1_why() -> list[Condition]:
     """The cheapest readings of what the ``000`` paper leaves unstated, for time-before-failure against Q."""
     pessimistic = replace(_paper_settings("tbf"), initial_value=-math.exp(-1 / 50))
+    traced = replace(_paper_settings("tbf"), tbf_traces=True)
     short = LearnedCriterion(turns_without_failure=500, budget=150_000)
     return [
         Condition("Time before failure, pessimistic start", _wall(_wall_agent(pessimistic))),
+        Condition("Time before failure with traces", _wall(_wall_agent(traced))),
+        Condition("Time before failure with traces, 500-turn criterion", _wall(_wall_agent(traced), PAPER_TASK_002,
+                                                                               short)),
         Condition("Q-learning, 500-turn criterion", _wall(_wall_agent(_paper_settings("q-learning")),
                                                          PAPER_TASK_002, short)),
         Condition("Time before failure, 500-turn criterion", _wall(_wall_agent(_paper_settings("tbf")),
@@ -765,13 +769,24 @@ EXPERIMENTS: dict[str, Experiment] = {
         Experiment("000-table1-why", "Wall following, fixed grid: readings of what the 000 paper leaves open",
                    "000 Table 1 (checks)", _table1_why,
                    "Pessimistic start: every new cell of time-before-failure starts at -exp(-1/50) (fails at "
-                   "once) instead of 0 (never fails). 500-turn criterion: learned after 250 decisions without a "
+                   "once) instead of 0 (never fails). With traces: naive Q(lambda)'s traces (lambda 0.869965) "
+                   "added to time-before-failure learning (TraceSettings.tbf_traces). 500-turn "
+                   "criterion: learned after 250 decisions without a "
                    "failure and endless episodes (the 002 paper's criterion) instead of 2,000 turns.",
                    claims=(Claim("time before failure is faster than Q-learning (500-turn criterion)",
                                  "Time before failure, 500-turn criterion", "Q-learning, 500-turn criterion"),
                            Claim("time before failure is as fast as Naive Q(lambda) (500-turn criterion)",
                                  "Time before failure, 500-turn criterion", "Naive Q(lambda), 500-turn criterion",
-                                 "similar"))),
+                                 "similar"),
+                           Claim("traced time before failure is faster than Q-learning (500-turn criterion)",
+                                 "Time before failure with traces, 500-turn criterion",
+                                 "Q-learning, 500-turn criterion"),
+                           Claim("traced time before failure is as fast as Naive Q(lambda) (500-turn criterion)",
+                                 "Time before failure with traces, 500-turn criterion",
+                                 "Naive Q(lambda), 500-turn criterion", "similar"),
+                           Claim("traced time before failure is faster than plain (500-turn criterion)",
+                                 "Time before failure with traces, 500-turn criterion",
+                                 "Time before failure, 500-turn criterion"))),
         Experiment("000-fig2", "Wall following, Naive Q(lambda) + Fuzzy ART: learning time against vigilance",
                    "000 Fig. 2", _fig2, "No CC: the inputs as they are (raw); normalised inputs (a / |a|) lose the "
                    "distance to the wall and never learned. Paper: valid range about [0.900, 0.950], best about "

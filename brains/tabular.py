@@ -50,13 +50,17 @@ class TraceSettings:
     discount: float = 0.9
     """gamma per decision (time-before-failure learning uses ``exp(-1 / tbf_horizon)`` instead)."""
     trace_decay: float = 0.8
-    """lambda of the trace rules (ignored by ``"q-learning"`` and ``"tbf"``)."""
+    """lambda of the trace rules (ignored by ``"q-learning"``, and by ``"tbf"`` unless ``tbf_traces``)."""
     traces: Literal["accumulating", "replacing"] = "accumulating"
     """``e(s, a) += 1`` on a visit, or ``e(s, a) = 1``."""
     initial_value: float = 0.0
     """Value of every new cell (0 is optimistic for ``"tbf"``: an unknown action has not failed yet)."""
     tbf_horizon: float = 50.0
     """The 50 of ``Q = -exp(-Tbf / (50 T))``, in control periods (``"tbf"`` only)."""
+    tbf_traces: bool = False
+    """``"tbf"`` with naive Q(lambda)'s accumulating traces: every eligible cell moves by ``beta delta e`` (a failure's
+    own cell is still set to ``-exp(-1/h)``), traces decay by ``exp(-1/h) lambda`` (a reading of the ``000`` paper,
+    which lists lambda among "the parameters of the learning algorithms"; its equations have none)."""
     trace_cutoff: float = 1e-4
     """Traces below this are dropped (they change nothing measurable and cost time)."""
 
@@ -82,7 +86,7 @@ class TraceSettings:
     @property
     def uses_traces(self) -> bool:
         """Whether the rule keeps eligibility traces."""
-        return self.algorithm in ("watkins", "naive", "sarsa") and self.trace_decay > 0
+        return (self.algorithm in ("watkins", "naive", "sarsa") or self.tbf_traces) and self.trace_decay > 0
 
 
 @dataclass(frozen=True, slots=True)
@@ -194,13 +198,14 @@ class TabularLearner:
         self.updates += 1
         old = q[state, action]
         if s.algorithm == "tbf":
-            if reward < 0:
-                q[state, action] = s.failure_value
-                return s.failure_value - old
-            best = 0.0 if terminal else q[next_state].max()
-            delta = -s.failure_value * best - old
-            q[state, action] = old + s.learning_rate * delta
-            return delta
+            failed = reward < 0
+            target = s.failure_value if failed else (0.0 if terminal else -s.failure_value * q[next_state].max())
+            delta = target - old
+            if not s.uses_traces:
+                q[state, action] = target if failed else old + s.learning_rate * delta
+                return delta
+            return self._trace_step(state, action, delta, terminal, -s.failure_value,
+                                    exact=target if failed else None)
         if terminal:
             target = reward
         elif s.algorithm == "sarsa":
@@ -215,16 +220,26 @@ class TabularLearner:
             return delta
         exploratory = (s.algorithm == "watkins" and not terminal and next_action is not None
                        and q[next_state, next_action] < q[next_state].max())
+        return self._trace_step(state, action, delta, terminal or exploratory, s.discount)
+
+    def _trace_step(self, state: int, action: int, delta: float, cut: bool, discount: float,
+                    exact: float | None = None) -> float:
+        """Visit (state, action), move every eligible cell by ``alpha delta e``, then decay the traces by
+        ``discount * lambda`` (or drop them all if ``cut``); ``exact``: the visited cell's value afterwards."""
+        s = self.settings
+        q = self.q
         traces = self.traces
         key = (state, action)
         traces[key] = (traces.get(key, 0.0) + 1.0) if s.traces == "accumulating" else 1.0
         step = s.learning_rate * delta
         for (ts, ta), e in traces.items():
             q[ts, ta] += step * e
-        if terminal or exploratory:
+        if exact is not None:
+            q[state, action] = exact
+        if cut:
             traces.clear()
             return delta
-        decay = s.discount * s.trace_decay
+        decay = discount * s.trace_decay
         cutoff = s.trace_cutoff
         self.traces = {k: e * decay for k, e in traces.items() if e * decay >= cutoff}
         return delta

@@ -40,6 +40,22 @@ def test_time_before_failure_treats_any_negative_reward_as_a_failure_and_learns_
     assert tbf.q[0, 0] == pytest.approx(0.288282 * G * -0.3)
 
 
+def test_time_before_failure_with_traces_passes_a_failure_back_along_them() -> None:
+    """The traced reading: eq. 5 at the failing cell, beta delta e at the cells before, traces decay by g lambda."""
+    settings = TraceSettings("tbf", learning_rate=0.5, trace_decay=0.8, tbf_traces=True)
+    tbf = TabularLearner(1, settings, np.random.default_rng(0), n_states=3)
+    tbf.start_episode()
+    assert tbf.update(0, 0, 0.0, 1, 0, terminal=False) == 0.0  # Q(1) = 0: nothing failed yet
+    assert tbf.traces == {(0, 0): pytest.approx(G * 0.8)}
+    assert tbf.update(1, 0, -1.0, 2, 0, terminal=False) == pytest.approx(-G)
+    assert tbf.q[1, 0] == pytest.approx(-G)  # eq. 5 at the failure
+    assert tbf.q[0, 0] == pytest.approx(0.5 * -G * G * 0.8)  # one step back: beta delta e
+    plain = TabularLearner(1, TraceSettings("tbf", learning_rate=0.5), np.random.default_rng(0), n_states=3)
+    plain.update(0, 0, 0.0, 1, 0, terminal=False)
+    plain.update(1, 0, -1.0, 2, 0, terminal=False)
+    assert plain.q[0, 0] == 0.0 and not plain.traces  # without traces the news waits for the next visit
+
+
 def three_steps(algorithm: str) -> TabularLearner:
     """0 -a0-> 1 -a0-> 2 -a0-> 0 with rewards 0, 0, -1; alpha 0.5, gamma 0.9, lambda 0.8; Q(2) = (1, 0)."""
     learner = TabularLearner(2, TraceSettings(algorithm, learning_rate=0.5, discount=0.9, trace_decay=0.8),  # type: ignore[arg-type]
