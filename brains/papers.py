@@ -271,6 +271,8 @@ def _table1_why() -> list[Condition]:
     return [
         Condition("Time before failure, pessimistic start", _wall(_wall_agent(pessimistic))),
         Condition("Time before failure with traces", _wall(_wall_agent(traced))),
+        Condition("Q-learning", _wall(_wall_agent(_paper_settings("q-learning")))),
+        Condition("Naive Q(lambda)", _wall(_wall_agent(_paper_settings("naive")))),
         Condition("Time before failure with traces, 500-turn criterion", _wall(_wall_agent(traced), PAPER_TASK_002,
                                                                                short)),
         Condition("Q-learning, 500-turn criterion", _wall(_wall_agent(_paper_settings("q-learning")),
@@ -773,7 +775,11 @@ EXPERIMENTS: dict[str, Experiment] = {
                    "added to time-before-failure learning (TraceSettings.tbf_traces). 500-turn "
                    "criterion: learned after 250 decisions without a "
                    "failure and endless episodes (the 002 paper's criterion) instead of 2,000 turns.",
-                   claims=(Claim("time before failure is faster than Q-learning (500-turn criterion)",
+                   claims=(Claim("traced time before failure is faster than Q-learning",
+                                 "Time before failure with traces", "Q-learning"),
+                           Claim("traced time before failure is as fast as Naive Q(lambda)",
+                                 "Time before failure with traces", "Naive Q(lambda)", "similar"),
+                           Claim("time before failure is faster than Q-learning (500-turn criterion)",
                                  "Time before failure, 500-turn criterion", "Q-learning, 500-turn criterion"),
                            Claim("time before failure is as fast as Naive Q(lambda) (500-turn criterion)",
                                  "Time before failure, 500-turn criterion", "Naive Q(lambda), 500-turn criterion",
