@@ -29,8 +29,9 @@ def experiment(
     workers: Annotated[int, typer.Option("--workers", "-w", help="Processes running repeats side by side "
                                                                  "\\[default: the machine's cores].",
                                          show_default=False)] = 0,
-    only: Annotated[str | None, typer.Option("--only", help="Run only the conditions whose label contains one of "
-                                                           "these comma-separated texts.", show_default=False)] = None,
+    only: Annotated[list[str] | None, typer.Option("--only", help="Run only the conditions whose label contains "
+                                                                 "this text (repeat the option for several).",
+                                                  show_default=False)] = None,
     retable: Annotated[bool, typer.Option("--retable", help="Train nothing: redraw the table and plot from the "
                                                            "results.json already in the output directory.")] = False,
 ) -> None:
@@ -57,7 +58,7 @@ def experiment(
     for key in names:
         chosen = EXPERIMENTS[key]
         if only is not None:
-            chosen = _only(chosen, only.split(","))
+            chosen = _only(chosen, only)
         directory = base / key if len(names) > 1 or out is None else base
         if retable:
             if chosen.runner is not None:
@@ -94,6 +95,6 @@ def _only(chosen: Experiment, texts: list[str]) -> Experiment:
     every = chosen.conditions()
     rows = [c for c in every if any(t and t in c.label for t in texts)]
     if not rows:
-        fail(f"--only {','.join(texts)}: no condition of {chosen.name} matches; its conditions are "
+        fail(f"--only {' / '.join(texts)}: no condition of {chosen.name} matches; its conditions are "
              f"{'; '.join(c.label for c in every)}")
     return replace(chosen, conditions=lambda: rows)
