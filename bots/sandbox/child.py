@@ -11,8 +11,10 @@ import importlib.util
 import io
 import os
 import pickle
+import select
 import site
 import sys
+import time
 import traceback
 from pathlib import Path
 
@@ -124,7 +126,9 @@ def main(read_fd: int, write_fd: int) -> int:
     if answer[:1] != protocol.LOADED:
         return 1
     controller = BotController(bot_class, entropy=hello["entropy"])
-    _Player(controller, outbox, read_fd, write_fd).serve()
+    player = _Player(controller, outbox, read_fd, write_fd)
+    player.spin = float(hello.get("spin_seconds", 0.0))
+    player.serve()
     return 0
 
 
@@ -140,10 +144,20 @@ class _Player:
         self.bullets: dict[int, object] = {}
         self.name = ""
         self.sent_output = 0
+        self.spin = 0.0
+        """Seconds to poll for the engine's next message before sleeping (see SandboxSettings.spin_seconds)."""
         self.colors: tuple = (None,) * 5
 
     def serve(self) -> None:
+        poller = select.poll()
+        poller.register(self.read_fd, select.POLLIN | select.POLLHUP)
+        spin = self.spin
+        clock = time.perf_counter
         while True:
+            if spin:
+                until = clock() + spin
+                while not poller.poll(0) and clock() < until:
+                    os.sched_yield()
             try:
                 raw = protocol.read_message(self.read_fd)
             except EOFError:

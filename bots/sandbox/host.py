@@ -42,9 +42,16 @@ class SandboxSettings:
     """Seconds of CPU (or three times as much wall time) the bot's module body and class may take to load, as for
     a bot loaded in-process."""
 
+    spin_seconds: float = 0.001
+    """How long the engine and a bot's process poll for the other's next message (yielding the CPU to any other
+    work) before they sleep: on an idle machine waking a sleeping process costs more than a turn (measured with
+    ``benchmarks/sandbox_speed.py``: both bots sandboxed, 7,400 turns/s without, 12,300 with); 0 never polls."""
+
     def __post_init__(self) -> None:
         if not (self.load_seconds > 0 and self.load_seconds < float("inf")):
             raise ValueError(f"the sandbox's load time must be a positive number of seconds, not {self.load_seconds}")
+        if not (0 <= self.spin_seconds <= 0.1):
+            raise ValueError(f"the sandbox's poll time must be 0 to 0.1 s, not {self.spin_seconds}")
 
 
 class SandboxedBot:
@@ -133,8 +140,8 @@ class SandboxController:
         self._poll = select.poll()
         self._poll.register(self._from_child, select.POLLIN | select.POLLHUP | select.POLLERR)
         self._clock = _cpu_clock(self._process.pid)
-        hello = {"spec": _absolute(spec), "data_dir": str(self._private), "entropy": entropy,
-                 "limits": dataclasses.asdict(settings.limits)}
+        hello = {"spec": _absolute(spec), "spin_seconds": settings.spin_seconds, "data_dir": str(self._private),
+                 "entropy": entropy, "limits": dataclasses.asdict(settings.limits)}
         try:
             self._send(pickle.dumps(hello), settings.load_seconds, 3 * settings.load_seconds)
             answer = self._receive(settings.load_seconds, 3 * settings.load_seconds, "loading")
@@ -328,6 +335,11 @@ class SandboxController:
         wait_ms = max(1, min(50, int(cpu_limit * 250)))
         buffer = bytearray()
         size = -1
+        spin = self.settings.spin_seconds
+        if spin:
+            until = time.perf_counter() + spin
+            while not self._poll.poll(0) and time.perf_counter() < until:
+                os.sched_yield()
         while True:
             if self._poll.poll(wait_ms):
                 try:
