@@ -961,16 +961,7 @@ class Battle:
         if y < _HALF:
             fix_y, wall = _HALF - y, "south"
         self._add_event(robot, HitWallEvent(time=self.time, bearing_radians=rules.wall_bearing(heading, wall)))
-        if fmod(heading, _HALF_PI) != 0:
-            tan_heading = tan(heading)
-            if fix_x == 0:
-                fix_x = fix_y * tan_heading
-            elif fix_y == 0:  # noqa: SIM114 - the branches mirror Robocode's, in its order
-                fix_y = fix_x / tan_heading
-            elif abs(fix_x / tan_heading) > abs(fix_y):
-                fix_y = fix_x / tan_heading
-            elif abs(fix_y * tan_heading) > abs(fix_x):
-                fix_x = fix_y * tan_heading
+        fix_x, fix_y = _along_heading(heading, fix_x, fix_y)
         robot.x = min(max(x + fix_x, _HALF), width - _HALF)
         robot.y = min(max(y + fix_y, _HALF), height - _HALF)
         if robot.kind.takes_wall_damage:
@@ -1008,16 +999,7 @@ class Battle:
             return
         self._add_event(robot, HitWallEvent(time=self.time,
                                             bearing_radians=rules.normal_relative_angle_float(angle)))
-        if fmod(heading, _HALF_PI) != 0:
-            tan_heading = tan(heading)
-            if fix_x == 0:
-                fix_x = fix_y * tan_heading
-            elif fix_y == 0:  # noqa: SIM114 - the branches mirror Robocode's, in its order
-                fix_y = fix_x / tan_heading
-            elif abs(fix_x / tan_heading) > abs(fix_y):
-                fix_y = fix_x / tan_heading
-            elif abs(fix_y * tan_heading) > abs(fix_x):
-                fix_x = fix_y * tan_heading
+        fix_x, fix_y = _along_heading(heading, fix_x, fix_y)
         x, y = x + fix_x, y + fix_y
         if x - min_x <= rules.MAX_VELOCITY:
             x = float(min_x)
@@ -1421,6 +1403,21 @@ class Battle:
             snapshot = self.snapshot()
             for observer in self._observers:
                 observer(snapshot)
+
+
+def _along_heading(heading: float, fix_x: float, fix_y: float) -> tuple[float, float]:
+    """Robocode's wall-hit back-off: the push out of a wall turned to lie along the robot's heading."""
+    if fmod(heading, _HALF_PI) != 0:
+        tan_heading = tan(heading)
+        if fix_x == 0:
+            fix_x = fix_y * tan_heading
+        elif fix_y == 0:  # noqa: SIM114 - the branches mirror Robocode's, in its order
+            fix_y = fix_x / tan_heading
+        elif abs(fix_x / tan_heading) > abs(fix_y):
+            fix_y = fix_x / tan_heading
+        elif abs(fix_y * tan_heading) > abs(fix_x):
+            fix_x = fix_y * tan_heading
+    return fix_x, fix_y
 
 
 def _unique_names(names: list[str]) -> list[str]:
