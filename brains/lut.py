@@ -56,8 +56,13 @@ class TabularSettings:
     initial_value: float = 0.0
     """Value every cell starts with."""
     average_first_visits: bool = True
-    """Step size max(learning_rate, 1/n) on a cell's n-th update: a rarely visited cell holds the average of
-    its few targets instead of a value shrunk towards ``initial_value`` (False: the constant step size)."""
+    """Step size at least 1/n on a cell's n-th update: a rarely visited cell holds the average of its few
+    targets instead of a value shrunk towards ``initial_value`` (False: no such floor)."""
+    step_exponent: float = 0.0
+    """omega: the step size on a cell's n-th update is ``learning_rate / n**omega`` (with the 1/n floor above).
+    0 keeps it constant; omega in (0.5, 1] makes it shrink as the cell is revisited, a polynomial rate for
+    which Q-learning converges (Even-Dar and Mansour, "Learning rates for Q-learning"), so that a long-trained
+    table settles instead of following its latest, noisy targets."""
 
     def __post_init__(self) -> None:
         if self.algorithm not in ("q-learning", "sarsa"):
@@ -66,6 +71,8 @@ class TabularSettings:
             raise ValueError(f"the learning rate must be in (0, 1], not {self.learning_rate}")
         if not 0 <= self.discount <= 1:
             raise ValueError(f"the discount must be in [0, 1], not {self.discount}")
+        if not 0 <= self.step_exponent <= 1:
+            raise ValueError(f"the step exponent omega must be in [0, 1], not {self.step_exponent}")
 
 
 class LookupTableBrain:
@@ -121,6 +128,8 @@ class LookupTableBrain:
         visits = self.visits.item(s, a) + 1
         self.visits[s, a] = visits
         step = settings.learning_rate
+        if settings.step_exponent:
+            step /= visits**settings.step_exponent
         if settings.average_first_visits:
             step = max(step, 1.0 / visits)
         self.q[s, a] = value + step * error

@@ -82,7 +82,9 @@ class StudyConfig:
     nn_exploration: tuple[float, float, float] = (0.2, 0.05, 0.8)
     """NN refinement epsilon: start, end, decay share."""
     learning_rate: float = 0.1
-    """LUT step size alpha."""
+    """LUT step size alpha (on a cell's n-th update, alpha / n**lut_step_exponent, and at least 1/n)."""
+    lut_step_exponent: float = 0.0
+    """LUT step-size exponent omega (``brains.lut.TabularSettings.step_exponent``); 0: a constant alpha."""
     discount: float = 0.9
     """Discount gamma per decision (LUT and NN)."""
     refine_learning_rate: float = 1e-4
@@ -232,8 +234,9 @@ def _train_lut(job: Job, config: StudyConfig, out: Path, report: Callable[[int],
     settings = TrainSettings(config.opponent, rounds, job.seed, Exploration(*config.lut_exploration), pilot,
                              config.max_turns, checkpoint_every=_save_every(config))
     started = time.perf_counter()
-    table = train_lut(settings, paths["lut"], TabularSettings(learning_rate=config.learning_rate,
-                                                              discount=config.discount),
+    tabular = TabularSettings(learning_rate=config.learning_rate, discount=config.discount,
+                              step_exponent=config.lut_step_exponent)
+    table = train_lut(settings, paths["lut"], tabular,
                       metrics=paths["lut"].with_suffix(".csv"), resume=True, on_round=lambda _row: report(1),
                       on_checkpoint=checks)
     return {"checkpoints": checks.rows, "best_round": checks.best["round"] if checks.best else 0,
