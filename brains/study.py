@@ -33,11 +33,15 @@ from collections.abc import Callable
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from brains.base import Brain
 from brains.baselines import BASELINES, RandomBrain, baseline_brain
 from brains.pilot import PilotSettings
 from envs import macro
+
+if TYPE_CHECKING:
+    from brains.lut import TabularSettings
 
 VALIDATION_SEED = 7_000_001
 """Seed of the checkpoint (validation) battles."""
@@ -109,11 +113,19 @@ class StudyConfig:
         if len(set(self.seeds)) != len(self.seeds) or len(set(self.seed_reward_seeds)) != len(self.seed_reward_seeds):
             raise ValueError("training seeds must differ from each other")
         self.pilot()  # checks the gun, the power and the rewards
+        self.tabular()  # checks the LUT's step size
 
     def pilot(self, rewards: str | None = None) -> PilotSettings:
         """The study robot with ``rewards`` (the main arm's by default)."""
         fire = macro.FireRule(aim=self.gun, fixed_power=self.fixed_power)
         return PilotSettings.preset(rewards or self.rewards, turns_per_action=self.turns_per_action, fire=fire)
+
+    def tabular(self) -> TabularSettings:
+        """The LUT learner's settings."""
+        from brains.lut import TabularSettings
+
+        return TabularSettings(learning_rate=self.learning_rate, discount=self.discount,
+                               step_exponent=self.lut_step_exponent)
 
     def to_dict(self) -> dict:
         """A JSON-able form (tuples as lists)."""
@@ -222,7 +234,7 @@ class _Checkpoints:
 
 
 def _train_lut(job: Job, config: StudyConfig, out: Path, report: Callable[[int], None]) -> dict:
-    from brains.lut import LookupTableBrain, TabularSettings
+    from brains.lut import LookupTableBrain
     from brains.pilot import STUDY_LAYOUT
     from brains.train import Exploration, TrainSettings, train_lut
 
@@ -234,9 +246,7 @@ def _train_lut(job: Job, config: StudyConfig, out: Path, report: Callable[[int],
     settings = TrainSettings(config.opponent, rounds, job.seed, Exploration(*config.lut_exploration), pilot,
                              config.max_turns, checkpoint_every=_save_every(config))
     started = time.perf_counter()
-    tabular = TabularSettings(learning_rate=config.learning_rate, discount=config.discount,
-                              step_exponent=config.lut_step_exponent)
-    table = train_lut(settings, paths["lut"], tabular,
+    table = train_lut(settings, paths["lut"], config.tabular(),
                       metrics=paths["lut"].with_suffix(".csv"), resume=True, on_round=lambda _row: report(1),
                       on_checkpoint=checks)
     return {"checkpoints": checks.rows, "best_round": checks.best["round"] if checks.best else 0,

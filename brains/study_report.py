@@ -252,8 +252,8 @@ def settings_table(config: StudyConfig) -> list[str]:
         ("gun", pilot.fire.describe(), "not given (SpinBot's: fire on scan)"),
         ("rewards", rewards, "+3 bullet hit, -3 hit by a bullet, -2 hit by a robot, -2 hit a wall"),
         ("terminal reward", f"{r.win:+g} win, {r.death:+g} death", "none given"),
-        ("LUT learning", f"Q-learning, alpha {config.learning_rate:g} (1/n for a cell's first updates), gamma "
-                         f"{config.discount:g}", "Q-learning; alpha and gamma not given"),
+        ("LUT learning", f"Q-learning, {_lut_step(config)}, gamma {config.discount:g}",
+         "Q-learning; alpha and gamma not given"),
         ("LUT exploration", f"epsilon {lut_eps[0]:g} -> {lut_eps[1]:g} linearly over the first {lut_eps[2]:.0%} "
                             "of the rounds", "90% exploration"),
         ("LUT rounds per seed", f"{config.lut_rounds:,}", "100,000"),
@@ -271,6 +271,14 @@ def settings_table(config: StudyConfig) -> list[str]:
         ("training seeds", ", ".join(str(s) for s in config.seeds), "one run"),
     ]
     return ["| setting | tankarena | seed study |", "|---|---|---|", *(f"| {a} | {b} | {c} |" for a, b, c in rows)]
+
+
+def _lut_step(config: StudyConfig) -> str:
+    """The LUT's step-size rule in words."""
+    if not config.lut_step_exponent:
+        return f"alpha {config.learning_rate:g} (1/n for a cell's first updates)"
+    return (f"step {config.learning_rate:g} / n^{config.lut_step_exponent:g} on a cell's n-th update "
+            "(at least 1/n)")
 
 
 def seed_table(config: StudyConfig, results: dict, out: Path, pooled: dict) -> list[str]:

@@ -30,6 +30,8 @@ EpsilonStart = Annotated[float, typer.Option(help="Exploration rate of the first
 EpsilonEnd = Annotated[float, typer.Option(help="Exploration rate after the decay.")]
 DecayFraction = Annotated[float, typer.Option(help="Share of the rounds over which epsilon decays linearly.")]
 Discount = Annotated[float, typer.Option(help="Discount per decision (one held action).")]
+StepExponent = Annotated[float, typer.Option(
+    help="omega: a table cell's n-th update steps alpha / n**omega (0: constant alpha; README).")]
 MaxTurns = Annotated[int, typer.Option(help="Cut a training round off after this many turns (0: never).")]
 CheckpointEvery = Annotated[int, typer.Option(help="Save the brain every this many rounds (resume point).")]
 Resume = Annotated[bool, typer.Option(help="Continue the run whose checkpoint is at --out.")]
@@ -175,6 +177,7 @@ def train_lut(
     resume: Resume = False,
     algorithm: Annotated[str, typer.Option(help="q-learning or sarsa.")] = "q-learning",
     learning_rate: Annotated[float, typer.Option(help="Step size alpha.")] = 0.1,
+    step_exponent: StepExponent = 0.0,
     discount: Discount = 0.9,
     epsilon_start: EpsilonStart = 0.9,
     epsilon_end: EpsilonEnd = 0.05,
@@ -199,7 +202,8 @@ def train_lut(
     _check_opponent(opponent)
     metrics = metrics or out.with_suffix(".csv")
     try:
-        tabular = TabularSettings(algorithm, learning_rate, discount)  # type: ignore[arg-type]
+        tabular = TabularSettings(algorithm, learning_rate, discount,  # type: ignore[arg-type]
+                                  step_exponent=step_exponent)
         exploration = Exploration(epsilon_start, epsilon_end, decay_fraction)
         settings = TrainSettings(opponent, rounds, seed, exploration,
                                  _pilot(turns_per_action, rewards, win_reward, death_reward, gun, power),
@@ -468,6 +472,8 @@ def study(
     power: Annotated[float | None, typer.Option(help="A fixed bullet power [default: 3 up to 300 px, else 2]",
                                                 show_default=False)] = None,
     rewards: Annotated[str, typer.Option(help="winning or seed (README).")] = "winning",
+    lut_step_exponent: Annotated[float | None, typer.Option(
+        help="omega of the LUT's step size alpha / n**omega [default: the study's]", show_default=False)] = None,
     seed_reward_seeds: Annotated[int, typer.Option(
         help="Extra LUTs trained with the seed's own rewards, to show what they teach (0: none).")] = 2,
     seed_reward_rounds: Annotated[int | None, typer.Option(
@@ -486,13 +492,13 @@ def study(
     if seeds < 1:
         fail(f"--seeds must be at least 1, not {seeds}")
     given = {"lut_rounds": lut_rounds, "nn_rounds": nn_rounds, "checkpoint_every": checkpoint_every,
-             "seed_reward_rounds": seed_reward_rounds}
-    sizes = {**SCALES[scale], **{k: v for k, v in given.items() if v is not None}}
+             "seed_reward_rounds": seed_reward_rounds, "lut_step_exponent": lut_step_exponent}
+    chosen = {**SCALES[scale], **{k: v for k, v in given.items() if v is not None}}
     try:
         config = StudyConfig(opponent=opponent, seeds=tuple(range(1, seeds + 1)), final_rounds=final_rounds,
                              general_rounds=general_rounds, gun=gun, fixed_power=power, rewards=rewards,
                              seed_reward_seeds=tuple(range(1, seed_reward_seeds + 1)),
-                             **sizes)  # type: ignore[arg-type]
+                             **chosen)  # type: ignore[arg-type]
     except ValueError as exc:
         fail(str(exc))
     workers = workers or default_workers()

@@ -42,6 +42,22 @@ def test_first_visits_average_their_targets() -> None:
     assert brain.q_values(s)[2] == pytest.approx(2.0)
 
 
+def test_a_step_exponent_shrinks_each_cells_step_as_it_is_revisited() -> None:
+    s = np.array([0.5, 0.5, 300.0, 1.0])
+    brain = LookupTableBrain(STUDY_LAYOUT, 4, TabularSettings(learning_rate=0.5, step_exponent=0.5))
+    value = 0.0
+    for n, reward in enumerate((4.0, 4.0, 1.0, 9.0, 2.0, 2.0), start=1):
+        step = max(1 / n, 0.5 / math.sqrt(n))  # 1, 1/2, 1/3 (0.289 < 1/3), 0.25, 0.224, 0.204
+        value += step * (reward - value)
+        brain.learn(Transition(s, 3, reward, s, True))
+        assert brain.q_values(s)[3] == pytest.approx(value)
+    other = np.array([0.1, 0.9, 800.0, 4.0])
+    brain.learn(Transition(other, 3, 8.0, other, True))  # another cell starts at its own first step
+    assert brain.q_values(other)[3] == pytest.approx(8.0)
+    with pytest.raises(ValueError, match="step exponent"):
+        TabularSettings(step_exponent=1.5)
+
+
 def test_greedy_and_exploring_actions() -> None:
     brain = LookupTableBrain(STUDY_LAYOUT, 4, rng=np.random.default_rng(1))
     s = np.array([0.5, 0.5, 300.0, 1.0])
