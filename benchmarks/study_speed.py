@@ -56,7 +56,6 @@ def main() -> None:
     import torch
 
     from arena import _compiled
-    from brains.lut import TabularSettings
     from brains.nn import NetSettings
     from brains.pretrain import PretrainSettings, cross_validate
     from brains.study import StudyConfig, sample_opponents
@@ -73,8 +72,8 @@ def main() -> None:
         rounds: list[dict] = []
         settings = TrainSettings(config.opponent, args.lut_rounds, args.seed, Exploration(*config.lut_exploration),
                                  pilot, config.max_turns, checkpoint_every=args.lut_rounds)
-        table, cpu = _timed(lambda: train_lut(settings, out / "lut.npz", TabularSettings(
-            learning_rate=config.learning_rate, discount=config.discount), on_round=rounds.append))
+        table, cpu = _timed(lambda: train_lut(settings, out / "lut.npz", config.tabular(),
+                                              on_round=rounds.append))
         turns = sum(r["turns"] for r in rounds)
         rows.append(("LUT training", args.lut_rounds, turns, cpu, _digest(table.q, table.visits)))
 

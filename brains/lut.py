@@ -49,8 +49,8 @@ class TabularSettings:
 
     algorithm: Literal["q-learning", "sarsa"] = "q-learning"
     """Off-policy Q-learning (bootstraps from the best next action) or on-policy SARSA (the chosen one)."""
-    learning_rate: float = 0.1
-    """Step size alpha of each update."""
+    learning_rate: float = 1.0
+    """alpha: the step size of a cell's first update (of every update when ``step_exponent`` is 0)."""
     discount: float = 0.9
     """Discount gamma per decision (one held action)."""
     initial_value: float = 0.0
@@ -58,11 +58,12 @@ class TabularSettings:
     average_first_visits: bool = True
     """Step size at least 1/n on a cell's n-th update: a rarely visited cell holds the average of its few
     targets instead of a value shrunk towards ``initial_value`` (False: no such floor)."""
-    step_exponent: float = 0.0
+    step_exponent: float = 0.7
     """omega: the step size on a cell's n-th update is ``learning_rate / n**omega`` (with the 1/n floor above).
     0 keeps it constant; omega in (0.5, 1] makes it shrink as the cell is revisited, a polynomial rate for
     which Q-learning converges (Even-Dar and Mansour, "Learning rates for Q-learning"), so that a long-trained
-    table settles instead of following its latest, noisy targets."""
+    table settles instead of following its latest, noisy targets. Against SmoothSpinBot, 1/n**0.7 took one
+    seed's greedy play from 68-78% to 80-98% over the first 25,000 rounds (README, "Learning bots")."""
 
     def __post_init__(self) -> None:
         if self.algorithm not in ("q-learning", "sarsa"):

@@ -85,9 +85,9 @@ class StudyConfig:
     """LUT epsilon: start, end, share of the rounds over which it decays linearly."""
     nn_exploration: tuple[float, float, float] = (0.2, 0.05, 0.8)
     """NN refinement epsilon: start, end, decay share."""
-    learning_rate: float = 0.1
+    learning_rate: float = 1.0
     """LUT step size alpha (on a cell's n-th update, alpha / n**lut_step_exponent, and at least 1/n)."""
-    lut_step_exponent: float = 0.0
+    lut_step_exponent: float = 0.7
     """LUT step-size exponent omega (``brains.lut.TabularSettings.step_exponent``); 0: a constant alpha."""
     discount: float = 0.9
     """Discount gamma per decision (LUT and NN)."""

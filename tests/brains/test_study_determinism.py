@@ -10,7 +10,6 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from brains.lut import TabularSettings
 from brains.study import StudyConfig, sample_opponents
 from brains.train import Exploration, TrainSettings, evaluate, train_lut, train_online
 
@@ -33,9 +32,7 @@ def lut_run(tmp_path_factory):
     rows: list[dict] = []
     settings = TrainSettings(CONFIG.opponent, 40, 1, Exploration(*CONFIG.lut_exploration), CONFIG.pilot(),
                              CONFIG.max_turns, checkpoint_every=20)
-    table = train_lut(settings, tmp_path_factory.mktemp("lut") / "lut.npz",
-                      TabularSettings(learning_rate=CONFIG.learning_rate, discount=CONFIG.discount),
-                      on_round=rows.append)
+    table = train_lut(settings, tmp_path_factory.mktemp("lut") / "lut.npz", CONFIG.tabular(), on_round=rows.append)
     return table, rows
 
 
