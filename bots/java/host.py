@@ -44,6 +44,7 @@ from arena.events import (
     SkippedTurnEvent,
     WinEvent,
 )
+from bots.data_files import DATA_QUOTA, data_directory
 from bots.java.jvm import Java, java, robot_class_loader
 
 _NO_PRIORITY = -(2**31)
@@ -53,7 +54,6 @@ _MAX_QUEUE_SIZE = 256
 _MAX_CALLS = 10000
 """Robocode disables a robot that calls this many getters, or setters, without an execute()."""
 _MAX_OUTPUT_LINES = 1000
-_DATA_QUOTA = 200000
 _SENTRY_BORDER_SIZE = 100
 _WAIT_SLICE = 0.05
 _STOP_WAIT = 1.0
@@ -118,6 +118,8 @@ class JavaController:
         self._to_engine = threading.Lock()
         self._clock: int | None = None
         self._robot_busy = False
+        self.data_files: Any = None
+        """The robot's data directory and quota for this battle (``tankarena.RobotFileSystem``)."""
 
     # --- the Controller protocol --------------------------------------------------------------------------------
     def start_round(self, statics: RobotStatics, commands: Commands, status: RobotStatus) -> None:
@@ -134,6 +136,10 @@ class JavaController:
         j = java()
         self._thread = j.thread(_RobotRunnable(self, peer), f"Robot {self.name} round {status.round_num}")
         self._thread.setDaemon(True)
+        if self.data_files is None:  # as Robocode, the files already there count against the quota
+            self.data_files = j.robot_file_system(str(data_directory(statics, statics.name)), DATA_QUOTA,
+                                                      peer.advanced)
+        self.data_files.attach(self._thread, peer.out)
         self._robot_busy = True
         self._thread.start()
         self._wait_for_robot(first=True)
@@ -1054,11 +1060,7 @@ class _PeerImpl:
         return self.events.events_of("ScannedRobotEvent")
 
     def _data_dir(self) -> Path:
-        import tempfile
-
-        directory = self.statics.data_dir
-        if directory is None:
-            directory = Path(tempfile.gettempdir()) / "tankarena-data" / self.statics.name.replace("/", "_")
+        directory = data_directory(self.statics, self.statics.name)
         directory.mkdir(parents=True, exist_ok=True)
         return directory
 
@@ -1075,7 +1077,7 @@ class _PeerImpl:
 
     def getDataQuotaAvailable(self) -> int:  # noqa: N802
         self.getCall()
-        return _DATA_QUOTA
+        return int(self.controller.data_files.getDataQuotaAvailable())
 
     # --- ITeamRobotPeer: no teams in tankarena yet; a team robot plays alone ---------------------------------
     def getTeammates(self) -> Any:  # noqa: N802
