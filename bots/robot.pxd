@@ -34,7 +34,7 @@ cdef class RateControlRobot(AdvancedRobot):
 cdef class BotController:
     cdef public object bot_class, reload, name, kind, failure, entropy, engine, robot, _greenlet, _round_class
     cdef public bint is_sentry, is_droid
-    cdef public object _last_events, output, handler_errors, paint_ops
+    cdef public object _last_events, output, handler_errors, paint_ops, data_files
     cdef public bint stopping, painting
     cdef public int bullet_count, _round_num
     cdef public long long handler_exceptions

@@ -11,8 +11,8 @@ nests inside a running handler; an equal-priority event waits unless the running
 from __future__ import annotations
 
 import copy
+import functools
 import math
-import tempfile
 import traceback
 import weakref
 from collections.abc import Callable, Sequence
@@ -38,6 +38,7 @@ from arena.events import (
 from arena.interrupts import user_interrupted
 from arena.paint import Graphics
 from arena.watchdog import BotTimeout
+from bots.data_files import DataFiles, data_directory
 
 _NO_PRIORITY = -(2**31)
 JAVA_ERRORS = (RecursionError, MemoryError)
@@ -898,12 +899,36 @@ class AdvancedRobot(Robot):
         return self._events_of("StatusEvent")
 
     def get_data_file(self, filename: str) -> Path:
-        """A file in this bot's data directory (created if needed); it persists between battles."""
-        directory = self._statics.data_dir
-        if directory is None:
-            directory = Path(tempfile.gettempdir()) / "tankarena-data" / type(self).__name__
-        directory.mkdir(parents=True, exist_ok=True)
-        return directory / Path(filename).name
+        """A file in this bot's data directory (created if needed); it persists between battles.
+
+        Writing it counts against the bot's quota, as in Robocode (see ``bots.data_files``).
+        """
+        return self._data_files().data_file(filename)
+
+    def get_data_directory(self) -> Path:
+        """This bot's data directory (Robocode's ``getDataDirectory()``)."""
+        return self._data_files().directory
+
+    def get_data_quota_available(self) -> int:
+        """Bytes this bot may still write in its data files this battle (Robocode's ``getDataQuotaAvailable()``)."""
+        return self._data_files().available
+
+    def _data_files(self) -> DataFiles:
+        """The bot's data files for this battle, their quota counted from the files there when first asked."""
+        controller = self._controller()
+        if controller is None:
+            raise _RobotStopped
+        if controller.data_files is None:
+            controller.data_files = DataFiles(data_directory(self._statics, type(self).__name__),
+                                              functools.partial(_print_to_robot, weakref.ref(controller)))
+        return controller.data_files
+
+
+def _print_to_robot(controller: weakref.ref[BotController], line: str) -> None:
+    """A line on the console of the controller's current robot (held weakly: see ``BotController``)."""
+    alive = controller()
+    if alive is not None and alive.robot is not None:
+        alive.robot.out.print(line)
 
 
 class BorderSentry:
@@ -1027,6 +1052,8 @@ class BotController:
         """Painting is on for this bot (``set_painting``)."""
         self.paint_ops: tuple = ()
         """What the bot painted with its last commands (``arena.paint.PaintOp``s), while painting is on."""
+        self.data_files: DataFiles | None = None
+        """The bot's data directory and quota for this battle, made when it first asks for a data file."""
 
     def set_painting(self, enabled: bool) -> None:
         """Turn painting on or off for this bot, as Robocode's battle view does per robot."""
@@ -1058,6 +1085,7 @@ class BotController:
                 self._round_class = self.bot_class  # loaded for this battle
             else:
                 self._round_class = battle_class(self.bot_class)
+            self.data_files = None
         self._round_num = status.round_num
         if self._greenlet is not None:  # a round left running (its battle was dropped): end it first
             self.close()

@@ -130,5 +130,46 @@ class ThrowInCondition(AdvancedRobot):
         self.out.print(f"scanned at {self.get_time()}")
 
 
+class DataQuota(AdvancedRobot):
+    """Writes its data files past the quota in its first round and prints what it gets back (``OSError`` for Java's
+    ``IOException``, ``RuntimeError`` for the ``SecurityException``)."""
+
+    def run(self):
+        if self.get_round_num() == 0:
+            self.out.print(f"available at start {self.get_data_quota_available()}")
+            self.write("big.dat", 150000, False)
+            self.write("big.dat", 1000, False)
+            self.write("more.dat", 60000, True)
+            self.write("more.dat", 150000, True)
+            self.write("huge.dat", 139001, False)
+            self.write("fill.dat", 139000, False)
+            self.write("empty.dat", 0, False)
+            self.write("empty.dat", 1, True)
+            self.get_data_file("fill.dat").unlink()
+            self.out.print(f"deleted fill.dat true, available {self.get_data_quota_available()}")
+            streams = []
+            try:
+                for i in range(6):
+                    streams.append(self.get_data_file(f"s{i}.dat").open("wb"))
+                    self.out.print(f"opened s{i}.dat")
+            except OSError as exc:
+                self.out.print(f"open: IOException: {exc}")
+            except RuntimeError as exc:
+                self.out.print(f"open: SecurityException: {exc}")
+            for stream in streams:
+                stream.close()
+            self.out.print(f"available at end {self.get_data_quota_available()}")
+        while True:
+            self.turn_radar_right(45)
+
+    def write(self, name, size, append):
+        try:
+            with self.get_data_file(name).open("ab" if append else "wb", buffering=0) as stream:
+                stream.write(bytes(size))
+            self.out.print(f"wrote {size} to {name}, available {self.get_data_quota_available()}")
+        except OSError as exc:
+            self.out.print(f"write {size} to {name}: IOException: {exc}, available {self.get_data_quota_available()}")
+
+
 PROBES = {cls.__name__: cls for cls in (ThrowInScan, ThrowInRun, ThrowWhileBlocked, ThrowInDeathWin, ErrorInScan,
-                                        ThrowInCondition)}
+                                        ThrowInCondition, DataQuota)}

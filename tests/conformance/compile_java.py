@@ -4,8 +4,9 @@
 
 Compiles, with a JDK's ``javac`` against Robocode's ``robocode.jar`` (``--release 8``, as Robocode's own classes):
 ``bots/java/classes/tankarena/*.java`` (the robot file streams the Java host installs) and the probe robots of
-``tests/fixtures/java/probe/*.java``, each class file next to its source. ``java-sources.sha1`` beside each set
-records the sources they were compiled from; ``tests/bots/test_java_robots.py`` checks that it still matches.
+``tests/fixtures/java/probe/`` and ``tests/fixtures/robocode/probes/probe/``, each class file next to its source.
+``java-sources.sha1`` beside each set records the sources they were compiled from; ``tests/bots/test_java_setup.py``
+checks that it still matches.
 """
 
 from __future__ import annotations
@@ -21,7 +22,8 @@ sys.path.insert(0, str(ROOT))
 
 from bots.java.jvm import robocode_jar  # noqa: E402
 
-CLASS_ROOTS = (ROOT / "bots" / "java" / "classes", ROOT / "tests" / "fixtures" / "java")
+CLASS_ROOTS = (ROOT / "bots" / "java" / "classes", ROOT / "tests" / "fixtures" / "java",
+               ROOT / "tests" / "fixtures" / "robocode" / "probes")
 """Class path roots: every ``*.java`` under them is compiled in place."""
 MANIFEST = "java-sources.sha1"
 

@@ -51,6 +51,8 @@ class Case:
     rounds: int
     description: str
     positions: tuple[Position, Position] = (Position(100, 100, 0), Position(500, 400, 90))
+    battles: int = 1
+    """Battles played in a row, the probe's data files kept between them (its data directory starts empty)."""
 
 
 CASES = (
@@ -62,6 +64,8 @@ CASES = (
          "onDeath, onWin, onRoundEnded and onBattleEnded throw"),
     Case("error", "ErrorInScan", "sample.SittingDuck", 2, "a StackOverflowError (a java.lang.Error) in a handler"),
     Case("condition", "ThrowInCondition", "sample.SittingDuck", 2, "a custom event's Condition.test() throws"),
+    Case("quota", "DataQuota", "sample.SittingDuck", 1,
+         "writes its data files past the 200000-byte quota, in two battles in a row", battles=2),
 )
 
 
@@ -84,12 +88,30 @@ def console_lines(text: str) -> list[str]:
 
 
 def record_case(case: Case, home: Path, work: Path) -> dict:
-    """Run one case in Robocode and extract its outcome."""
+    """Run one case in Robocode and extract its outcome (the first battle's; ``later_battles`` the others')."""
+    for data in home.rglob(f"{case.probe}.data"):
+        shutil.rmtree(data)
+    battles = [record_battle(case, home, work, f"{case.name}{i or ''}") for i in range(case.battles)]
+    outcome = {
+        "description": case.description,
+        "probe": case.probe,
+        "opponent": case.opponent,
+        "positions": [[p.x, p.y, p.heading] for p in case.positions],
+        "seed": SEED,
+        **battles[0],
+    }
+    if battles[1:]:
+        outcome["later_battles"] = battles[1:]
+    return outcome
+
+
+def record_battle(case: Case, home: Path, work: Path, name: str) -> dict:
+    """Run one battle of a case in Robocode: per round what the probe did, and the results."""
     probe = f"probe.{case.probe}*"
-    battle = work / f"{case.name}.battle"
+    battle = work / f"{name}.battle"
     battle.write_text(battle_file_text([probe, case.opponent], case.rounds, initial_positions=case.positions))
-    xml = work / f"{case.name}.xml"
-    results = work / f"{case.name}.txt"
+    xml = work / f"{name}.xml"
+    results = work / f"{name}.txt"
     run_robocode(battle, results, seed=SEED, record_xml=xml, robocode_home=home)
     recording = read_robocode_xml(xml)
     rounds = []
@@ -113,15 +135,7 @@ def record_case(case: Case, home: Path, work: Path) -> dict:
             "lines": lines[:MAX_LINES],
             "line_count": len(lines),
         })
-    return {
-        "description": case.description,
-        "probe": case.probe,
-        "opponent": case.opponent,
-        "positions": [[p.x, p.y, p.heading] for p in case.positions],
-        "seed": SEED,
-        "rounds": rounds,
-        "results": parse_results(results.read_text()),
-    }
+    return {"rounds": rounds, "results": parse_results(results.read_text())}
 
 
 def _winner(last_turn) -> str | None:
