@@ -36,7 +36,8 @@ def play_probe(bot: object, data_dir: Path, sandbox: bool = False) -> list[str]:
     settings = BattleSettings(num_rounds=1, turn_time_limit=None)
     battle = create_battle([bot, "SittingDuck"], settings, seed=RECORDED["seed"],
                            positions=[tuple(p) for p in RECORDED["positions"]], data_dir=data_dir, sandbox=sandbox)
-    battle.run()
+    results = battle.run()
+    assert not results.faults  # the quota's errors disable nothing: the probe plays on, as in Robocode
     # a sandboxed bot's lines come back named twice ("[DataQuota] [DataQuota] ...")
     text = "\n".join(re.sub(r"^(\[DataQuota\] |\[probe.DataQuota\] )+", "", line)
                      for line in battle.robots[0].controller.output)
