@@ -138,7 +138,7 @@ class JavaController:
         self._thread.setDaemon(True)
         if self.data_files is None:  # as Robocode, the files already there count against the quota
             self.data_files = j.robot_file_system(str(data_directory(statics, statics.name)), DATA_QUOTA,
-                                                      peer.advanced)
+                                                  peer.advanced)
         self.data_files.attach(self._thread, peer.out)
         self._robot_busy = True
         self._thread.start()
