@@ -472,6 +472,8 @@ def study(
     power: Annotated[float | None, typer.Option(help="A fixed bullet power [default: 3 up to 300 px, else 2]",
                                                 show_default=False)] = None,
     rewards: Annotated[str, typer.Option(help="winning or seed (README).")] = "winning",
+    lut_learning_rate: Annotated[float | None, typer.Option(
+        help="alpha: the LUT's step on a cell's first update [default: the study's]", show_default=False)] = None,
     lut_step_exponent: Annotated[float | None, typer.Option(
         help="omega of the LUT's step size alpha / n**omega [default: the study's]", show_default=False)] = None,
     seed_reward_seeds: Annotated[int, typer.Option(
@@ -492,7 +494,8 @@ def study(
     if seeds < 1:
         fail(f"--seeds must be at least 1, not {seeds}")
     given = {"lut_rounds": lut_rounds, "nn_rounds": nn_rounds, "checkpoint_every": checkpoint_every,
-             "seed_reward_rounds": seed_reward_rounds, "lut_step_exponent": lut_step_exponent}
+             "seed_reward_rounds": seed_reward_rounds, "lut_step_exponent": lut_step_exponent,
+             "learning_rate": lut_learning_rate}
     chosen = {**SCALES[scale], **{k: v for k, v in given.items() if v is not None}}
     try:
         config = StudyConfig(opponent=opponent, seeds=tuple(range(1, seeds + 1)), final_rounds=final_rounds,

@@ -65,6 +65,11 @@ def test_errors_for_people(tmp_path) -> None:
     assert result.exit_code == 2 and "not a tankarena model" in result.output
     result = runner.invoke(app, ["train", "lut", "--algorithm", "td-lambda", "--out", str(tmp_path / "t.npz")])
     assert result.exit_code == 2 and "'q-learning' or 'sarsa'" in result.output
+    result = runner.invoke(app, ["train", "lut", "--step-exponent", "1.5", "--out", str(tmp_path / "t.npz")])
+    assert result.exit_code == 2 and "step exponent omega must be in [0, 1]" in result.output
+    result = runner.invoke(app, ["study", "--lut-step-exponent", "-1", "--out", str(tmp_path / "s")])
+    assert result.exit_code == 2 and "step exponent omega must be in [0, 1]" in result.output
+    assert not (tmp_path / "s").exists(), "a refused study leaves nothing behind"
 
 
 def test_a_missing_extra_is_named_in_one_line(tmp_path) -> None:
