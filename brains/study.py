@@ -32,9 +32,11 @@ import time
 from collections.abc import Callable
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
 from dataclasses import asdict, dataclass, field
+from multiprocessing.managers import SyncManager
 from pathlib import Path
 from typing import TYPE_CHECKING
 
+from bots.sandbox.confine import die_with_parent
 from brains.base import Brain
 from brains.baselines import BASELINES, RandomBrain, baseline_brain
 from brains.pilot import PilotSettings
@@ -409,7 +411,9 @@ def run_study(config: StudyConfig, out: Path, workers: int = 2,
     if on_progress is not None:
         on_progress(done, total)
     context = multiprocessing.get_context("spawn")
-    with context.Manager() as manager, ProcessPoolExecutor(max(1, workers), mp_context=context) as pool:
+    manager = SyncManager(ctx=context)
+    manager.start(die_with_parent)
+    with manager, ProcessPoolExecutor(max(1, workers), mp_context=context, initializer=die_with_parent) as pool:
         progress = manager.Queue()
         running: dict[Future, Job] = {}
         waiting = [job for name, job in jobs.items() if name not in run.results]

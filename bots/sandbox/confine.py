@@ -212,6 +212,17 @@ def confine(read_paths: Iterable[Path], read_dirs_only: Iterable[Path], write_di
     return applied
 
 
+def die_with_parent(signum: int = 15) -> None:
+    """Have the kernel send ``signum`` (SIGTERM) to this process when its parent dies; nothing off Linux.
+
+    For worker processes: a pool's parent killed outright leaves no worker running on.
+    """
+    if LINUX:
+        _prctl(_PR_SET_PDEATHSIG, signum)
+        if os.getppid() == 1:  # the parent died before the call
+            os.kill(os.getpid(), signum)
+
+
 def _prctl(option: int, arg: int = 0, arg3: int = 0) -> int:
     result = _libc.prctl(option, arg, arg3, 0, 0)
     if result < 0:

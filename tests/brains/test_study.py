@@ -3,6 +3,10 @@
 from __future__ import annotations
 
 import json
+import subprocess
+import sys
+import time
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -104,3 +108,43 @@ def test_bad_study_options_are_clear_errors(tmp_path) -> None:
     assert result.exit_code == 2 and "the reward options are seed, winning" in result.output
     result = runner.invoke(app, ["study", "--lut-rounds", "0", "--out", str(tmp_path / "s")])
     assert result.exit_code == 2 and "lut_rounds must be at least 1" in result.output
+
+
+@pytest.mark.skipif(not sys.platform.startswith("linux"), reason="the kernel's parent-death signal is Linux's")
+def test_a_killed_study_leaves_no_worker_running(tmp_path) -> None:
+    code = ("from pathlib import Path; import sys\n"
+            "from brains.study import StudyConfig, run_study\n"
+            "if __name__ == '__main__':\n"
+            "    config = StudyConfig(opponent='SittingDuck', seeds=(1, 2), lut_rounds=100_000, nn_rounds=0,\n"
+            "                         seed_reward_seeds=(), general_rounds=0)\n"
+            "    run_study(config, Path(sys.argv[1]), workers=2)\n")
+    script = tmp_path / "study.py"
+    script.write_text(code)
+    parent = subprocess.Popen([sys.executable, str(script), str(tmp_path / "s")], cwd=Path(__file__).parents[2])
+    children: set[int] = set()
+    deadline = time.monotonic() + 60
+    while len(children) < 3 and time.monotonic() < deadline:  # the manager and two workers
+        time.sleep(0.2)
+        children = set(_children(parent.pid))
+    assert len(children) >= 3, "the study started no workers"
+    parent.kill()  # SIGKILL: nothing of the parent's runs to clean up
+    parent.wait()
+    deadline = time.monotonic() + 20
+    while any(Path(f"/proc/{pid}").exists() and _state(pid) != "Z" for pid in children):
+        assert time.monotonic() < deadline, f"workers still running after their study was killed: {children}"
+        time.sleep(0.2)
+
+
+def _children(pid: int) -> list[int]:
+    found = []
+    for task in Path(f"/proc/{pid}/task").glob("*"):
+        text = (task / "children").read_text() if (task / "children").exists() else ""
+        found += [int(p) for p in text.split()]
+    return found
+
+
+def _state(pid: int) -> str:
+    try:
+        return Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[0]
+    except OSError:
+        return "gone"
