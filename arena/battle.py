@@ -67,6 +67,8 @@ _BULLET_RADIUS = rules.BULLET_RADIUS
 _INACTIVITY_ZAP = rules.INACTIVITY_ZAP
 _BULLET_EXPLOSION_TURNS = rules.BULLET_EXPLOSION_TURNS
 _MAX_EVENT_QUEUE = rules.MAX_EVENT_QUEUE
+_PICKLE = "pickle"
+"""The team message format of a controller without ``message_format`` (a Python robot's pickles)."""
 _new_tuple = tuple.__new__
 _new_object = object.__new__
 _SCANNED_FIELDS = tuple(getattr(ScannedRobotEvent, f.name).__set__ for f in fields(ScannedRobotEvent))
@@ -1101,14 +1103,19 @@ class Battle:
     def _dispatch_messages(self, robot: _RobotPeer) -> None:
         """Step 4c, after the robot's scan: the messages it sent with its last commands reach its living
         teammates, each as a MessageEvent of this turn (Robocode's ``checkDispatchToMember``): a broadcast reaches
-        every other member, a message to a name every member whose name starts with it (itself included)."""
+        every other member, a message to a name every member whose name starts with it (itself included).
+        Only members that read the sender's message format get it (``message_format``: 'pickle' for Python
+        robots, 'java' for Java robots)."""
         take = getattr(robot.controller, "take_messages", None)
         if take is None:
             return
         member: _RobotPeer
+        message_format = getattr(robot.controller, "message_format", _PICKLE)
         for recipient, data in take():
             for member in self.robots:
                 if member.team != robot.team or not member.alive:
+                    continue
+                if getattr(member.controller, "message_format", _PICKLE) != message_format:
                     continue
                 if member is robot if recipient is None else not (
                         member.name.startswith(recipient) or member.controller.name.startswith(recipient)):

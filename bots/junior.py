@@ -30,6 +30,30 @@ def _rgb(color: int | tuple[int, int, int]) -> tuple[int, int, int]:
     return tuple(int(c) for c in color)  # type: ignore[return-value]
 
 
+def curve_plan(distance: float, radians: float) -> tuple[float, int]:
+    """A curve's speed and length (``JuniorRobotProxy.turnAndMove``): the top speed at which the robot can drive
+    ``distance`` (not 0) while its body turns ``radians``, and the turns it takes, the last one not counted."""
+    abs_degrees = abs(math.degrees(radians))
+    abs_distance = abs(distance)
+    max_velocity = min(rules.MAX_VELOCITY, 10 / (abs_degrees / abs_distance + 0.75))
+    acceleration = deceleration = 0.0
+    turns = 0
+    t = 1
+    while t < max_velocity:
+        acceleration += t
+        if t > 2 and t % 2 > 0:
+            deceleration += t - 2
+        if acceleration + deceleration >= abs_distance:
+            break
+        turns += 1
+        if t > 2 and t % 2 > 0:
+            turns += 1
+        t += 1
+    if acceleration + deceleration < abs_distance:
+        turns += java_int((abs_distance - acceleration - deceleration) / max_velocity + 1)
+    return max_velocity, turns
+
+
 class JuniorRobot(Robot):
     """Robocode's ``JuniorRobot``: subclass it, write ``run()`` and the argument-less handlers you need.
 
@@ -178,24 +202,8 @@ class JuniorRobot(Robot):
             return
         commands = self._commands
         saved_velocity, saved_turn_rate = commands.max_velocity, commands.max_turn_rate
-        abs_degrees = abs(math.degrees(radians))
+        max_velocity, turns = curve_plan(distance, radians)
         abs_distance = abs(distance)
-        max_velocity = min(rules.MAX_VELOCITY, 10 / (abs_degrees / abs_distance + 0.75))
-        acceleration = deceleration = 0.0
-        turns = 0
-        t = 1
-        while t < max_velocity:
-            acceleration += t
-            if t > 2 and t % 2 > 0:
-                deceleration += t - 2
-            if acceleration + deceleration >= abs_distance:
-                break
-            turns += 1
-            if t > 2 and t % 2 > 0:
-                turns += 1
-            t += 1
-        if acceleration + deceleration < abs_distance:
-            turns += java_int((abs_distance - acceleration - deceleration) / max_velocity + 1)
         commands.max_velocity = min(abs(max_velocity), rules.MAX_VELOCITY)
         self._set_move(distance)
         self._set_turn_body(radians)

@@ -89,14 +89,21 @@ def is_team_spec(spec: object) -> bool:
 
 
 def parse_team_spec(spec: str) -> Team:
-    """A team from 'team:Name=botA,botB,...', a built-in team ('team:MyFirstTeam') or a Robocode ``.team`` file
-    (its ``team.members`` line; members that are files are found next to the team file).
+    """A team from 'team:Name=botA,botB,...', a built-in team ('team:MyFirstTeam'), a Robocode ``.team`` file
+    (its ``team.members`` line; members that are files are found next to the team file) or a compiled Robocode
+    team ('team:java:sampleteam.MyFirstTeam', 'team:java:path/to/robots.jar:pkg.MyTeam': its ``.team`` file
+    among the Java robots, its members played as ``java:`` robots).
 
     >>> parse_team_spec("team:Duo=SpinBot,Walls")
     Team(name='Duo', members=('SpinBot', 'Walls'))
     """
     if spec.startswith(TEAM_PREFIX):
-        name, sep, members = spec[len(TEAM_PREFIX):].partition("=")
+        rest = spec[len(TEAM_PREFIX):]
+        if rest.strip().casefold().startswith("java:"):
+            from bots.java import parse_java_team
+
+            return Team(*parse_java_team(rest))
+        name, sep, members = rest.partition("=")
         if not sep:
             from bots.samples import SAMPLE_TEAMS
 

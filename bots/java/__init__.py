@@ -1,7 +1,9 @@
 """Compiled Robocode robots (Java) playing in tankarena's engine: the ``java:`` bot spec.
 
 ``java:sample.Walls`` is a robot class in the installed Robocode's robots folder (or ``$TANKARENA_ROBOTS_PATH``);
-``java:path/to/robot.jar:pkg.Bot`` and ``java:path/to/classes:pkg.Bot`` name a jar or a folder of classes. The robot
+``java:path/to/robot.jar:pkg.Bot`` and ``java:path/to/classes:pkg.Bot`` name a jar or a folder of classes; a Robocode
+team (a ``.team`` file beside its robots' classes) is ``team:java:sampleteam.MyFirstTeam`` or
+``team:java:path/to/robots.jar:pkg.MyTeam`` (see :func:`parse_java_team`). The robot
 runs unchanged on the real robot API (``robocode.jar``) in a JVM started in this process through JPype (the
 ``java`` extra); :mod:`bots.java.host` is the peer it talks to. Nothing here imports JPype until such a spec is
 loaded.
@@ -12,6 +14,7 @@ sandbox (``bots.sandbox``) is for Python bot files only.
 
 from __future__ import annotations
 
+import zipfile
 from pathlib import Path
 from typing import TYPE_CHECKING, ClassVar
 
@@ -20,7 +23,7 @@ from arena.controller import RobotKind
 if TYPE_CHECKING:
     from bots.java.host import JavaController, JavaRobotClass
 
-__all__ = ["JavaBot", "load_java_bot", "parse_java_spec", "unavailable_reason"]
+__all__ = ["JavaBot", "load_java_bot", "parse_java_spec", "parse_java_team", "unavailable_reason"]
 
 SPEC_PREFIX = "java"
 
@@ -48,6 +51,35 @@ def parse_java_spec(spec: str) -> tuple[Path, str]:
         where = "robots folder" if not colon else "jar or folder"
         raise ValueError(f"{spec!r}: the {where} {str(path)!r} does not exist")
     return path, class_name
+
+
+def parse_java_team(spec: str) -> tuple[str, tuple[str, ...]]:
+    """``java:[path:]pkg.Team`` -> (the team's name, its members' ``java:`` specs, the leader first).
+
+    The team is Robocode's ``pkg/Team.team`` file in the robots folder (or the folder or jar the path names), its
+    ``team.members`` line the robots' class names, as Robocode reads it; a member's version (``pkg.Bot 1.0``) is
+    ignored.
+    """
+    location, class_name = parse_java_spec(spec)
+    entry = class_name.replace(".", "/") + ".team"
+    try:
+        if location.is_dir():
+            text = (location / entry).read_text(encoding="utf-8", errors="replace")
+        else:
+            with zipfile.ZipFile(location) as jar:
+                text = jar.read(entry).decode("utf-8", errors="replace")
+    except (OSError, KeyError, zipfile.BadZipFile):
+        raise ValueError(f"no Robocode team {class_name} in {spec!r}: no {entry} in {str(location)!r}") from None
+    members = None
+    for line in text.splitlines():
+        key, sep, value = line.partition("=")
+        if sep and key.strip() == "team.members":
+            members = [m.strip().split()[0] for m in value.split(",") if m.strip()]
+    if not members:
+        raise ValueError(f"the team file {entry} in {str(location)!r} has no 'team.members=...' line")
+    named_location = ":" in spec.strip().partition(":")[2]
+    where = f"{location}:" if named_location else ""
+    return class_name, tuple(f"{SPEC_PREFIX}:{where}{member}" for member in members)
 
 
 class JavaBot:

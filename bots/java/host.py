@@ -37,6 +37,7 @@ from arena.events import (
     HitByBulletEvent,
     HitRobotEvent,
     HitWallEvent,
+    MessageEvent,
     RobotDeathEvent,
     RobotStatus,
     RoundEndedEvent,
@@ -45,6 +46,7 @@ from arena.events import (
     WinEvent,
 )
 from bots.java.jvm import Java, java, robot_class_loader
+from bots.junior import curve_plan
 
 _NO_PRIORITY = -(2**31)
 _MAX_PRIORITY = 100
@@ -53,8 +55,9 @@ _MAX_QUEUE_SIZE = 256
 _MAX_CALLS = 10000
 """Robocode disables a robot that calls this many getters, or setters, without an execute()."""
 _MAX_OUTPUT_LINES = 1000
+_MAX_MESSAGE_SIZE = 32768
+"""The largest team message, serialized, in bytes (``TeamRobotProxy.MAX_MESSAGE_SIZE``)."""
 _DATA_QUOTA = 200000
-_SENTRY_BORDER_SIZE = 100
 _WAIT_SLICE = 0.05
 _STOP_WAIT = 1.0
 """Seconds ``round_over`` waits for a robot's last handlers (or for a stopped thread to end)."""
@@ -69,7 +72,12 @@ class JavaRobotClass:
         self.class_name = class_name
         self.loader = robot_class_loader(location)
         self.java_class = _load_class(self.loader, class_name, spec)
-        self.kind = _kind(self.java_class, spec)
+        self.kind = _kind(self.java_class)
+        j = java()
+        self.is_sentry = bool(j.jpype.JClass("robocode.BorderSentry").class_.isAssignableFrom(self.java_class))
+        """A sentry robot (``robocode.BorderSentry``)."""
+        self.is_droid = bool(j.jpype.JClass("robocode.Droid").class_.isAssignableFrom(self.java_class))
+        """A droid (``robocode.Droid``): 20 energy more and no radar."""
 
 
 def _load_class(loader: Any, class_name: str, spec: str) -> Any:
@@ -84,10 +92,11 @@ def _load_class(loader: Any, class_name: str, spec: str) -> Any:
     return cls
 
 
-def _kind(cls: Any, spec: str) -> RobotKind:
+def _kind(cls: Any) -> RobotKind:
+    """The robot's kind, checked in ``JavaHost.getRobotType``'s order (a junior robot first)."""
     interfaces = java().interfaces
     if interfaces["IJuniorRobot"].class_.isAssignableFrom(cls):
-        raise ValueError(f"{spec!r} is a JuniorRobot, which tankarena does not play yet")
+        return RobotKind.JUNIOR
     return RobotKind.ADVANCED if interfaces["IAdvancedRobot"].class_.isAssignableFrom(cls) else RobotKind.ROBOT
 
 
@@ -103,6 +112,10 @@ class JavaController:
         self.robot_class = robot_class
         self.name = str(robot_class.class_name)
         self.kind = robot_class.kind
+        self.is_sentry = robot_class.is_sentry
+        self.is_droid = robot_class.is_droid
+        self.message_format = "java"
+        """Team messages are Java-serialized objects: they reach Java teammates only."""
         self.failure: str | None = None
         self.turn_cpu_time: float | None = None
         """CPU seconds the robot's thread used in the last call (the skipped-turn rule counts these)."""
@@ -185,6 +198,15 @@ class JavaController:
                 if not self._to_engine.acquire(timeout=_STOP_WAIT):
                     self._stop_thread()
         self._finish()
+
+    def take_messages(self) -> list[tuple[str | None, bytes]]:
+        """The team messages the robot sent with its last commands, as (recipient or None, Java-serialized)."""
+        peer = self._peer
+        if peer is None or not peer.outbox:
+            return []
+        taken = peer.outbox
+        peer.outbox = []
+        return taken
 
     def take_handler_errors(self) -> tuple[int, list[tuple[int, str, str]]]:
         """The handler exceptions since the last call: their count and the first few of them."""
@@ -489,18 +511,21 @@ def _peer_class() -> type:
         def isTeamRobot(self) -> bool:  # noqa: N802
             return self.team
 
-    interface = "robocode.robotinterfaces.peer.ITeamRobotPeer"  # it extends the basic, standard and advanced peers
+    # the team peer extends the basic, standard and advanced peers; the junior peer adds turnAndMove
+    interfaces = ("robocode.robotinterfaces.peer.ITeamRobotPeer", "robocode.robotinterfaces.peer.IJuniorRobotPeer")
     namespace: dict[str, Any] = {"statics_class": RobotStaticsProxy,
                                  "__doc__": "Robocode's robot peer interfaces, as a Java object."}
-    for method in jpype.JClass(interface).class_.getMethods():
-        function = getattr(_PeerImpl, str(method.getName()))
-        function.__joverride__ = {}  # what JPype's @JOverride marks
-        namespace[str(method.getName())] = function
-    return jpype.JImplements(interface)(type("RobotPeer", (_PeerImpl,), namespace))
+    for interface in interfaces:
+        for method in jpype.JClass(interface).class_.getMethods():
+            function = getattr(_PeerImpl, str(method.getName()))
+            function.__joverride__ = {}  # what JPype's @JOverride marks
+            namespace[str(method.getName())] = function
+    return jpype.JImplements(*interfaces)(type("RobotPeer", (_PeerImpl,), namespace))
 
 
 class _PeerImpl:
-    """The peer's methods (Robocode's ``BasicRobotProxy``, ``StandardRobotProxy`` and ``AdvancedRobotProxy``)."""
+    """The peer's methods (Robocode's ``BasicRobotProxy``, ``StandardRobotProxy``, ``AdvancedRobotProxy``,
+    ``TeamRobotProxy`` and ``JuniorRobotProxy``)."""
 
     statics_class: type
 
@@ -529,6 +554,8 @@ class _PeerImpl:
         self.disabled = False
         self.bullets: dict[int, tuple[Bullet, Any]] = {}
         self.next_bullet_id = 1
+        self.outbox: list[tuple[str | None, bytes]] = []
+        """Team messages sent since the engine last took them (Robocode's ``ExecCommands.teamMessages``)."""
         self.name = j.jpype.JString(statics.name)
         cls = controller.robot_class.java_class
         interfaces = j.interfaces
@@ -559,6 +586,7 @@ class _PeerImpl:
         self.controller.hand_to_engine()
         if self.stopping:
             raise self.j.death()
+        self.outbox = []  # taken by the engine (or, in no team, dropped) in the turn just played
         status = self.status = self.next_status
         self.fired_energy = 0.0
         self.fired_heat = 0.0
@@ -566,7 +594,9 @@ class _PeerImpl:
         j = self.j
         events.add(j.events["StatusEvent"](self._java_status(status)), status.time)
         for event in self.next_events:
-            events.add(self._java_event(event), event.time)
+            java_event = self._java_event(event)
+            if java_event is not None:
+                events.add(java_event, event.time)
         self.next_events = ()
         self._update_bullets()
         events.process_events()
@@ -576,7 +606,9 @@ class _PeerImpl:
         events = self.events
         self._update_bullets()
         for event in self.last_events:
-            events.add(self._java_event(event), event.time)
+            java_event = self._java_event(event)
+            if java_event is not None:
+                events.add(java_event, event.time)
         self.last_events = []
         events.top_priority = _NO_PRIORITY
         events.interruptible = [False] * (_MAX_PRIORITY + 1)
@@ -611,6 +643,7 @@ class _PeerImpl:
                              bullet.is_active, bullet.bullet_id)
 
     def _java_event(self, event: Event) -> Any:
+        """Robocode's event for one of the engine's (None for a message that cannot be read)."""
         classes = self.j.events
         kind = type(event)
         if kind is ScannedRobotEvent:
@@ -640,7 +673,30 @@ class _PeerImpl:
             return classes["RoundEndedEvent"](event.round, event.turns, event.total_turns)
         if kind is BattleEndedEvent:
             return classes["BattleEndedEvent"](event.is_aborted, None)
+        if kind is MessageEvent:
+            message = self._read_message(event.data)
+            return None if message is None else classes["MessageEvent"](event.sender, message)
         raise TypeError(f"no Robocode event for {kind.__name__}")
+
+    def _read_message(self, data: bytes) -> Any:
+        """A teammate's message deserialized with the receiving robot's classes (``TeamRobotProxy``'s
+        ``loadTeamMessages``; ``tankarena.RobotFiles`` reads it, or without a JDK to compile that, a plain object
+        stream, which finds only classes the robot's code on the stack can see); None (and the error on the
+        robot's console) if it cannot be read."""
+        jpype = self.j.jpype
+        payload = jpype.JArray(jpype.JByte)(data)
+        container = jpype.JClass("net.sf.robocode.core.ContainerBase").instance
+        try:
+            if container is not None and hasattr(container, "readMessage"):  # tankarena.RobotFiles
+                return container.readMessage(payload, self.controller.robot_class.java_class.getClassLoader())
+            stream = jpype.JClass("java.io.ObjectInputStream")(jpype.JClass("java.io.ByteArrayInputStream")(payload))
+            try:
+                return stream.readObject()
+            finally:
+                stream.close()
+        except (jpype.JClass("java.io.IOException"), jpype.JClass("java.lang.ClassNotFoundException")) as exc:
+            exc.printStackTrace(self.out)
+            return None
 
     def test_condition(self, condition: Any) -> bool:
         self.testing_condition = True
@@ -753,7 +809,7 @@ class _PeerImpl:
 
     def getSentryBorderSize(self) -> int:  # noqa: N802
         self.getCall()
-        return _SENTRY_BORDER_SIZE
+        return self.statics.sentry_border_size
 
     def getGunCoolingRate(self) -> float:  # noqa: N802
         self.getCall()
@@ -1077,24 +1133,66 @@ class _PeerImpl:
         self.getCall()
         return _DATA_QUOTA
 
-    # --- ITeamRobotPeer: no teams in tankarena yet; a team robot plays alone ---------------------------------
+    # --- ITeamRobotPeer -----------------------------------------------------------------------------------------
     def getTeammates(self) -> Any:  # noqa: N802
         self.getCall()
-        return None
+        teammates = self.statics.teammates
+        if teammates is None:
+            return None
+        jpype = self.j.jpype
+        return jpype.JArray(jpype.JString)(list(teammates))
 
     def isTeammate(self, name: Any) -> bool:  # noqa: N802
         self.getCall()
-        return False
+        if name is None:
+            return False
+        name = str(name)
+        return name == self.statics.name or name in (self.statics.teammates or ())
 
     def broadcastMessage(self, message: Any) -> None:  # noqa: N802
-        self.setCall()
+        self.sendMessage(None, message)
 
     def sendMessage(self, name: Any, message: Any) -> None:  # noqa: N802
         self.setCall()
+        jpype = self.j.jpype
+        io_exception = jpype.JClass("java.io.IOException")
+        try:
+            if not self.robot_statics.team:
+                raise io_exception("You are not on a team.")
+            buffer = jpype.JClass("java.io.ByteArrayOutputStream")(_MAX_MESSAGE_SIZE)
+            writer = jpype.JClass("java.io.ObjectOutputStream")(buffer)
+            writer.writeObject(message)
+            writer.flush()
+            data = bytes(buffer.toByteArray())
+            if len(data) > _MAX_MESSAGE_SIZE:
+                raise io_exception(f"Message too big. {len(data)}>{_MAX_MESSAGE_SIZE}")
+        except io_exception as exc:
+            exc.printStackTrace(self.out)
+            raise
+        self.outbox.append((None if name is None else str(name), data))
 
     def getMessageEvents(self) -> Any:  # noqa: N802
         self.getCall()
-        return self.j.array_list()
+        return self.events.events_of("MessageEvent")
+
+    # --- IJuniorRobotPeer ---------------------------------------------------------------------------------------
+    def turnAndMove(self, distance: float, radians: float) -> None:  # noqa: N802
+        """Move along a curve (``JuniorRobotProxy.turnAndMove``): the body turns as the robot drives."""
+        distance, radians = float(distance), float(radians)
+        if distance == 0:
+            self.turnBody(radians)
+            return
+        commands = self.commands
+        saved_velocity, saved_turn_rate = commands.max_velocity, commands.max_turn_rate
+        max_velocity, turns = curve_plan(distance, radians)
+        abs_distance = abs(distance)
+        commands.max_velocity = min(abs(max_velocity), rules.MAX_VELOCITY)
+        self._set_move(distance)
+        self._set_turn_body(radians)
+        for _ in range(turns, -1, -1):
+            commands.max_turn_rate = min(abs(self.getVelocity() * radians / abs_distance), rules.MAX_TURN_RATE)
+            self.execute_impl()
+        commands.max_velocity, commands.max_turn_rate = saved_velocity, saved_turn_rate
 
 
 @functools.cache
