@@ -706,7 +706,7 @@ class Battle:
         data_dir = None if self.data_dir is None else self.data_dir / robot.name.replace("/", "_")
         return RobotStatics(robot.name, robot.index, float(s.width), float(s.height), s.gun_cooling_rate,
                             s.num_rounds, s.inactivity_time, len(self.robots), data_dir, s.sentry_border_size,
-                            robot.team, robot.teammates if robot.team is not None else None)
+                            robot.team, _robocode_teammate_names(self.robots, robot))
 
     def _start_robot(self, robot: _RobotPeer) -> None:
         status = self._status(robot, sum(1 for r in self.robots if r.alive and not r.sentry))
@@ -814,7 +814,7 @@ class Battle:
         if victim.energy <= 0 and victim.alive:
             self._kill(victim)
             if scored:
-                owner.stats.score_bullet_kill(victim.name)
+                owner.stats.score_bullet_kill(victim.name, self._team_statistics(owner))
         if not victim.sentry:
             self._update_energy(owner, rules.bullet_hit_bonus(bullet.power))
         bullet.sync()
@@ -1062,7 +1062,7 @@ class Battle:
             if other.energy == 0 and other.alive:
                 self._kill(other)
                 if scored:
-                    robot.stats.score_ram_kill(other.name)
+                    robot.stats.score_ram_kill(other.name, self._team_statistics(robot))
             self._add_event(robot, HitRobotEvent(time=self.time, name=self._name_for(robot, other),
                                                  bearing_radians=bearing, energy=other.energy, is_my_fault=True))
             self._add_event(other, HitRobotEvent(
@@ -1385,6 +1385,12 @@ class Battle:
             return
         robot.events.append(event)
 
+    def _team_statistics(self, robot: _RobotPeer) -> list | None:
+        """The statistics of ``robot``'s team, in battle order (``TeamPeer``), or None for a robot in no team."""
+        if robot.team is None:
+            return None
+        return [r.stats for r in self.robots if r.team == robot.team]
+
     def _name_for(self, viewer: _RobotPeer, other: _RobotPeer) -> str:
         if self.settings.hide_enemy_names and (viewer.team is None or viewer.team != other.team):
             return f"#{other.index + 1}"
@@ -1425,6 +1431,27 @@ def _along_heading(heading: float, fix_x: float, fix_y: float) -> tuple[float, f
         elif abs(fix_y * tan_heading) > abs(fix_x):
             fix_x = fix_y * tan_heading
     return fix_x, fix_y
+
+
+def _robocode_teammate_names(robots: list, robot: _RobotPeer) -> tuple[str, ...] | None:
+    """The teammates a team robot is told of (``getTeammates``), named as Robocode 1.9.3.9's
+    ``Battle.createPeers`` names them: each class's copies numbered in battle order, 'MyFirstDroid (1)',
+    'MyFirstDroid (2)', ..., and the leader 'MyFirstLeader (1)'; only names equal to the robot's own are left out.
+
+    The robots themselves are named by battle index ('MyFirstDroid (2)' is the battle's second robot, see
+    :func:`_unique_names`), so the list can miss a teammate's real name (``isTeammate`` is then False for it,
+    and the sample leader has its team fire on its last droid, as in Robocode) and hold a name no robot has.
+    None for a robot in no team."""
+    if robot.team is None:
+        return None
+    counts: dict[str, int] = {}
+    listed = []
+    for other in robots:
+        base = other.controller.name
+        counts[base] = counts.get(base, 0) + 1
+        if other.team == robot.team:
+            listed.append(f"{base} ({counts[base]})")
+    return tuple(name for name in listed if name != robot.name)
 
 
 def _unique_names(names: list[str]) -> list[str]:

@@ -137,8 +137,9 @@ class RobotStatics:
     team_name: str | None = None
     """The robot's team ('MyFirstTeam (1)'), or None."""
     teammates: tuple[str, ...] | None = None
-    """The names of its teammates (itself left out), or None for a robot in no team (Robocode's
-    ``getTeammates()``)."""
+    """Its teammates' names as Robocode 1.9.3.9 lists them (``getTeammates()``: each class's copies numbered in
+    battle order, which can differ from the robots' own names; see ``arena.battle._robocode_teammate_names``), or
+    None for a robot in no team."""
 
 
 class Controller(Protocol):

@@ -64,9 +64,13 @@ class RobotStatistics:
             self.bullet_damage += damage
             self.damage_dealt[victim] += damage
 
-    def score_bullet_kill(self, victim: str) -> float:
-        """This robot's bullet killed ``victim``; returns the bonus."""
-        bonus = rules.bullet_kill_bonus(self.damage_dealt[victim]) if self.is_active else 0.0
+    def score_bullet_kill(self, victim: str, team: list[RobotStatistics] | None = None) -> float:
+        """This robot's bullet killed ``victim``; returns the bonus. In a team (``team``: its members' statistics,
+        this robot's too) the bonus is on the damage the whole team dealt to the victim, as Robocode's."""
+        bonus = 0.0
+        if self.is_active:
+            for member in team or (self,):
+                bonus += rules.bullet_kill_bonus(member.damage_dealt.get(victim, 0.0))
         self.bullet_kill_bonus += bonus
         return bonus
 
@@ -76,9 +80,12 @@ class RobotStatistics:
             self.ram_damage += rules.ROBOT_HIT_BONUS
             self.damage_dealt[victim] += rules.ROBOT_HIT_DAMAGE
 
-    def score_ram_kill(self, victim: str) -> float:
-        """This robot's ram killed ``victim``; returns the bonus."""
-        bonus = rules.ram_kill_bonus(self.damage_dealt[victim]) if self.is_active else 0.0
+    def score_ram_kill(self, victim: str, team: list[RobotStatistics] | None = None) -> float:
+        """This robot's ram killed ``victim``; returns the bonus (in a team, on the whole team's damage to it)."""
+        bonus = 0.0
+        if self.is_active:
+            for member in team or (self,):
+                bonus += rules.ram_kill_bonus(member.damage_dealt.get(victim, 0.0))
         self.ram_kill_bonus += bonus
         return bonus
 

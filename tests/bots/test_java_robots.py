@@ -225,6 +225,14 @@ def test_the_java_team_talks_in_java_objects_and_scores_as_one() -> None:
     assert results.teams["sampleteam.MyFirstTeam (1)"][0] == "sampleteam.MyFirstLeader"
 
 
+@pytest.mark.parametrize("opponent", ["SpinBot", "Crazy"])
+def test_the_java_sample_team_reaches_the_real_engine_s_shares(opponent: str) -> None:
+    from tests.bots.test_teams import assert_shares_as_robocode_s
+
+    assert_shares_as_robocode_s("team:java:sampleteam.MyFirstTeam", f"java:sample.{opponent}",
+                                "sampleteam.MyFirstTeam (1)", opponent)
+
+
 def test_messages_do_not_cross_between_java_and_python_teammates() -> None:
     battle = create_battle(["team:Mixed=java:sampleteam.MyFirstLeader,MyFirstDroid", "SittingDuck"],
                            BattleSettings(num_rounds=1, turn_time_limit=None, max_turns_per_round=40), seed=3)

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import json
 import math
+import statistics
 from pathlib import Path
 
 import pytest
@@ -75,7 +76,7 @@ def log_of(battle, index: int) -> list:
 def test_messages_arrive_next_turn_as_copies_for_teammates_only() -> None:
     battle, _ = play([Team("Pair", (Talker, Listener)), Talker], [(100, 100, 0), (300, 100, 0), (500, 100, 0)])
     talker, listener, enemy = (log_of(battle, i) for i in range(3))
-    assert talker[0] == ("mates", ("Listener",), True)
+    assert talker[0] == ("mates", ("Listener (1)",), True)  # Robocode 1.9.3.9's names: see the next test
     assert enemy[0] == ("mates", None, True)  # a TeamRobot in no team
     received = [entry for entry in listener if entry[0] == "message"]
     # sent with the commands of turn 0, both arrive at turn 1; the mutation after sending is not seen
@@ -91,8 +92,37 @@ def test_teammates_are_scanned_as_in_robocode_and_keep_their_names_when_enemy_na
     battle, _ = play([Team("Pair", (Talker, Listener)), Talker], [(100, 100, 0), (300, 100, 0), (500, 100, 0)],
                      turns=20, hide_enemy_names=True)
     scans = {entry for entry in log_of(battle, 0) if entry[0] == "scan"}
-    assert ("scan", "Listener", True) in scans
+    assert ("scan", "Listener", False) in scans  # its name kept; not a teammate by Robocode 1.9.3.9's list
     assert ("scan", "#3", False) in scans
+
+
+def test_teammates_are_named_as_robocode_1_9_3_9_names_them() -> None:
+    """``getTeammates`` numbers each class's copies in battle order ('Listener (1)', 'Listener (2)'), while the
+    robots are named by battle index ('Listener (2)', 'Listener (3)'), so ``isTeammate`` misses teammates: the
+    bug Robocode fixed after 1.9.3.9 (commit c75acc24e), which makes the sample leader set its team on its last
+    droid."""
+    battle, _ = play([Team("Trio", (Talker, Listener, Listener)), Sitter], turns=3)
+    talker, first, second = (log_of(battle, i) for i in range(3))
+    assert [r.name for r in battle.robots[:3]] == ["Talker", "Listener (2)", "Listener (3)"]
+    assert talker[0] == ("mates", ("Talker (1)", "Listener (1)", "Listener (2)"), True)
+    assert first[0] == ("mates", ("Talker (1)", "Listener (1)"), True)
+    assert second[0] == ("mates", ("Talker (1)", "Listener (1)", "Listener (2)"), True)
+    robot = battle.robots[0].controller.robot
+    assert robot.is_teammate("Listener (2)") and not robot.is_teammate("Listener (3)")
+
+
+def test_a_team_s_kill_bonus_is_on_the_damage_the_whole_team_dealt() -> None:
+    """``RobotStatistics.scoreBulletKill``: a team robot's kill bonus is 20% of every teammate's damage to the
+    victim (30% for a ram kill), its own included."""
+    from arena.scoring import RobotStatistics
+
+    killer, mate, solo = (RobotStatistics(name, 3) for name in ("Killer", "Mate", "Solo"))
+    killer.score_bullet_damage("Victim", 4.0)
+    mate.score_bullet_damage("Victim", 96.0)
+    assert killer.score_bullet_kill("Victim", [killer, mate]) == pytest.approx(20.0)
+    solo.score_bullet_damage("Victim", 4.0)
+    assert solo.score_bullet_kill("Victim") == pytest.approx(0.8)
+    assert mate.score_ram_kill("Victim", [killer, mate]) == pytest.approx(30.0)
 
 
 def test_droids_start_with_120_energy_and_never_scan_leaders_with_200() -> None:
@@ -193,14 +223,28 @@ def test_no_team_battles_have_no_team_fields() -> None:
     assert results.teams == {} and results.members == [] and "teams" not in results.to_dict()
 
 
+def assert_shares_as_robocode_s(team_spec: str, opponent_spec: str, team_name: str, opponent: str) -> None:
+    """The team's share of 1sts and of the score against ``opponent`` in a seeded battle of the fixture's
+    ``rounds_here`` rounds, within sampling noise (3 sigma) of the real engine's battles in the fixture."""
+    batches = SHARES["battles"][opponent]["robocode"]
+    batch_rounds = SHARES["rounds"]
+    rounds = SHARES["rounds_here"]
+    results = create_battle([team_spec, opponent_spec], BattleSettings(num_rounds=rounds, turn_time_limit=None),
+                            seed=14).run()
+    team = next(r for r in results.robots if r.name == team_name)
+    other = next(r for r in results.robots if r.name != team_name)
+    share = sum(b["team"]["firsts"] for b in batches) / (batch_rounds * len(batches))
+    sigma = math.sqrt(max(share * (1 - share), 0.01) * (1 / rounds + 1 / (batch_rounds * len(batches))))
+    assert abs(team.firsts / rounds - share) <= 3 * sigma, (team.firsts, rounds, share)
+    shares = [b["team"]["score"] / (b["team"]["score"] + b["opponent"]["score"]) for b in batches]
+    spread = statistics.stdev(shares)  # of one battle of batch_rounds rounds
+    sigma = spread * math.sqrt(batch_rounds / rounds + 1 / len(batches))
+    ours = team.total_score / (team.total_score + other.total_score)
+    assert abs(ours - statistics.fmean(shares)) <= 3 * max(sigma, 0.005), (ours, statistics.fmean(shares), sigma)
+
+
 @pytest.mark.parametrize("opponent", sorted(SHARES["battles"]))
 def test_sample_team_against_robocode(opponent: str) -> None:
-    """MyFirstTeam's share of firsts against a sample, within sampling noise of the real engine's."""
-    reference = SHARES["battles"][opponent]
-    rounds = SHARES["rounds_here"]
-    results = create_battle(["team:MyFirstTeam", opponent], BattleSettings(num_rounds=rounds,
-                                                                           turn_time_limit=None), seed=14).run()
-    firsts = next(r.firsts for r in results.robots if r.name == "MyFirstTeam (1)")
-    share = reference["robocode_team_firsts"] / reference["rounds"]
-    sigma = math.sqrt(max(share * (1 - share), 0.01) * (1 / rounds + 1 / reference["rounds"]))
-    assert abs(firsts / rounds - share) <= 3 * sigma, (firsts, rounds, share)
+    """MyFirstTeam's share of 1sts and of the score against a sample, within sampling noise of the real engine's
+    (``benchmarks/team_reference.py``: its battles' rows in the fixture)."""
+    assert_shares_as_robocode_s("team:MyFirstTeam", opponent, "MyFirstTeam (1)", opponent)
