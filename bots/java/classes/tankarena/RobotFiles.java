@@ -1,10 +1,15 @@
 // Robocode's container, reduced to what the robot API asks of it outside a Robocode battle: the file streams
 // that robocode.RobocodeFileOutputStream (and RobocodeFileWriter) open on a robot's data files, as Robocode's
 // ThreadManager.createRobotFileStream opens them. Compiled by tests/conformance/compile_java.py, shipped as classes.
+// Also the object stream that reads a team message with the receiving robot's classes (Robocode's
+// net.sf.robocode.io.RobocodeObjectInputStream), which bots/java/host.py calls.
 package tankarena;
 
+import java.io.ByteArrayInputStream;
 import java.io.FileOutputStream;
 import java.io.IOException;
+import java.io.ObjectInputStream;
+import java.io.ObjectStreamClass;
 import java.util.Collections;
 import java.util.Map;
 import java.util.WeakHashMap;
@@ -37,6 +42,22 @@ public final class RobotFiles extends ContainerBase implements IThreadManagerBas
     /** The robot running on {@code thread} writes its data files in {@code files}. */
     static void attach(Thread thread, RobotFileSystem files) {
         SYSTEMS.put(thread, files);
+    }
+
+    public static Object readMessage(byte[] data, final ClassLoader loader) throws IOException,
+            ClassNotFoundException {
+        try (ObjectInputStream in = new ObjectInputStream(new ByteArrayInputStream(data)) {
+            @Override
+            protected Class<?> resolveClass(ObjectStreamClass desc) throws IOException, ClassNotFoundException {
+                try {
+                    return Class.forName(desc.getName(), false, loader);
+                } catch (ClassNotFoundException e) {
+                    return super.resolveClass(desc);
+                }
+            }
+        }) {
+            return in.readObject();
+        }
     }
 
     public static void install() {
