@@ -224,3 +224,16 @@ def experience(trials: list[Trial]) -> list[float]:
         return []
     first = trials[0].actions
     return [100.0 * (1.0 - t.actions / first) for t in trials]
+
+
+def unstable_trials(increments: list[float], steady: int = 5, band: float = 10.0) -> int:
+    """The ``001`` paper's unstable part X, in trials: those before the experience increment enters, for good,
+    the band of ``band`` percentage points round its steady level (the median of the last ``steady`` trials).
+    All of them when the last trial is outside it."""
+    level = float(np.median(increments[-steady:]))
+    inside = [abs(value - level) <= band for value in increments]
+    settled = len(inside)
+    while settled > 0 and inside[settled - 1]:
+        settled -= 1
+    return settled
+

@@ -24,7 +24,7 @@ import numpy as np
 
 from arena.maps import Map, StartArea, resolve_map
 from arena.sensors import sector_minima
-from brains.assoc_memory import ReactiveNavigator, navigator_actions, run_trials
+from brains.assoc_memory import NavigatorSettings, ReactiveNavigator, navigator_actions, run_trials, unstable_trials
 from brains.fuzzy_art import FuzzyArtSettings
 from brains.grid import STUDY_320, STUDY_4096, GridStates
 from brains.robot import (
@@ -281,6 +281,10 @@ def _table1_why() -> list[Condition]:
                                                                   PAPER_TASK_002, short)),
         Condition("Naive Q(lambda), 500-turn criterion", _wall(_wall_agent(_paper_settings("naive")),
                                                               PAPER_TASK_002, short)),
+        *[Condition(f"{label}, SOM", _wall(_wall_agent(settings, "som")))
+          for label, settings in (("Time before failure with traces", traced),
+                                  ("Q-learning", _paper_settings("q-learning")),
+                                  ("Naive Q(lambda)", _paper_settings("naive")))],
     ]
 
 
@@ -752,6 +756,90 @@ def _fig3_001(experiment: Experiment, repeats: int, seed: int, progress: Progres
     return Report("\n".join(lines) + "\n", data, draw)
 
 
+LEARNING_SPEEDS_001 = (0.03, 0.1, 0.3)
+"""The ``001`` learning speeds eta tried (the paper gives none; ours is 0.1)."""
+
+
+def _eta_job(route: tuple[str, ...], repeat: int, seed: int, eta: float) -> dict[str, Any]:
+    """One ``001`` repeat at learning speed ``eta``: 15 trials from scratch (the seeds of :func:`_fig3_job`)."""
+    env = GoalSeekingEnv(GoalSeeking(actions=navigator_actions(), route=route))
+    settings = replace(NavigatorSettings(), learning_speed=eta)
+    runs = run_trials(env, ReactiveNavigator(env, settings), FIG3_TRIALS, seed=seed + repeat)
+    return {"route": "-".join(route), "repeat": repeat, "eta": eta, "actions": [t.actions for t in runs],
+            "completed": [t.completed for t in runs], "categories": [t.categories for t in runs]}
+
+
+def _eta_001(experiment: Experiment, repeats: int, seed: int, progress: Progress | None,
+             workers: int = 1) -> Report:
+    """The ``001`` paper's "the larger eta the larger X": the unstable part of the experience curve per eta."""
+    jobs = [(route, repeat, eta) for eta in LEARNING_SPEEDS_001 for route in ROUTES_001 for repeat in range(repeats)]
+    rows: list[dict[str, Any]] = []
+
+    def finished(row: dict[str, Any]) -> None:
+        curve = [100.0 * (1.0 - a / row["actions"][0]) for a in row["actions"]]
+        row["unstable"] = unstable_trials(curve)
+        row["steady"] = statistics.fmean(curve[-5:])
+        rows.append(row)
+        if progress is not None:
+            progress(len(rows), len(jobs), f"eta {row['eta']} {row['route']} #{row['repeat'] + 1}: first trial "
+                     f"{row['actions'][0]} actions, X = {row['unstable']} trials, steady {row['steady']:.0f}%")
+
+    if workers > 1:
+        with ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context("fork")) as pool:
+            for future in as_completed([pool.submit(_eta_job, route, repeat, seed, eta)
+                                        for route, repeat, eta in jobs]):
+                finished(future.result())
+    else:
+        for route, repeat, eta in jobs:
+            finished(_eta_job(route, repeat, seed, eta))
+    rows.sort(key=lambda r: (r["eta"], ROUTES_001.index(tuple(r["route"].split("-"))), r["repeat"]))
+    by_eta = {eta: [r for r in rows if r["eta"] == eta] for eta in LEARNING_SPEEDS_001}
+    head = ["eta", "Runs", "N0 (actions), median", "Unstable part X (trials) [95% CI]", "X, median",
+            "Steady gain, trials 11-15 [95% CI]", "Categories after 15", "Stuck trials"]
+    lines = [f"**{experiment.paper}: {experiment.title}**", "", "| " + " | ".join(head) + " |",
+             "|" + "---|" * len(head)]
+    for eta, mine in by_eta.items():
+        unstable = [r["unstable"] for r in mine]
+        steady = [r["steady"] for r in mine]
+        stuck = sum(not done for r in mine for done in r["completed"])
+        lines.append("| " + " | ".join([
+            f"{eta:g}", str(len(mine)), f"{statistics.median(r['actions'][0] for r in mine):.0f}",
+            f"{statistics.fmean(unstable):.1f} {_interval(mean_interval(unstable), '{:.1f}'.format)}",
+            f"{statistics.median(unstable):g}",
+            f"{statistics.fmean(steady):.0f}% {_interval(mean_interval(steady), '{:.0f}%'.format)}",
+            f"{statistics.fmean(r['categories'][-1] for r in mine):.1f}",
+            f"{stuck} of {len(mine) * FIG3_TRIALS}"]) + " |")
+    lines += ["", f"Every route of 001-fig3 ({', '.join('-'.join(r) for r in ROUTES_001)}), {repeats} repeats each, "
+              "pooled; the seeds of 001-fig3, so eta 0.1 repeats its first 15 trials. Unstable part X: the trials "
+              "before the experience increment enters, for good, the band of 10 percentage points round its "
+              "steady level (the median of trials 11-15); 15 when trial 15 is outside it. Means with 95% "
+              "bootstrap intervals. " + experiment.notes, "",
+              "| Paper's claim | Test | p | Verdict |", "|---|---|---|---|"]
+    claims = []
+    for small, large in ((0.03, 0.1), (0.1, 0.3), (0.03, 0.3)):
+        a = [r["unstable"] for r in by_eta[large]]
+        b = [r["unstable"] for r in by_eta[small]]
+        p = mann_whitney(a, b, "greater").p
+        reverse = mann_whitney(a, b, "less").p
+        verdict = ("supported" if p < 0.05 else f"contradicted: smaller (p = {reverse:.3f})" if reverse < 0.05
+                   else "not shown")
+        claims.append({"claim": f"eta {large:g} has a larger X than eta {small:g}", "p": p, "verdict": verdict})
+        lines.append(f"| the larger eta, the larger X (eta {large:g} against {small:g}) | U one-sided, n = {len(a)}, "
+                     f"{len(b)} | {p:.3f} | {verdict} |")
+
+    def draw(ax: Any) -> None:
+        for eta, mine in by_eta.items():
+            curves = [[100.0 * (1.0 - a / r["actions"][0]) for a in r["actions"]] for r in mine]
+            ax.plot(range(1, FIG3_TRIALS + 1), np.median(curves, axis=0), marker=".", label=f"eta {eta:g}")
+        ax.set_xlabel("trial")
+        ax.set_ylabel("experience increment, median over routes and repeats (%)")
+        ax.legend()
+
+    data = {"experiment": experiment.name, "paper": experiment.paper, "repeats": repeats, "seed": seed,
+            "runs": rows, "claims": claims}
+    return Report("\n".join(lines) + "\n", data, draw)
+
+
 def _lambda_claims(label: str, lambdas: tuple[float, ...] = (0.1, 0.3, 0.5, 0.7, 0.8, 0.9)) -> tuple[Claim, ...]:
     """The ``002`` Fig. 8: lambda 0.1 learns fastest, 0.5 slowest."""
     fastest = [Claim("lambda 0.1 learns fastest", label.format(0.1), label.format(lam))
@@ -774,7 +862,8 @@ EXPERIMENTS: dict[str, Experiment] = {
                    "once) instead of 0 (never fails). With traces: naive Q(lambda)'s traces (lambda 0.869965) "
                    "added to time-before-failure learning (TraceSettings.tbf_traces). 500-turn "
                    "criterion: learned after 250 decisions without a "
-                   "failure and endless episodes (the 002 paper's criterion) instead of 2,000 turns.",
+                   "failure and endless episodes (the 002 paper's criterion) instead of 2,000 turns. ', SOM': "
+                   "on the 220-neuron SOM of 000-table1 instead of the 320 hand-made states.",
                    claims=(Claim("traced time before failure is faster than Q-learning",
                                  "Time before failure with traces", "Q-learning"),
                            Claim("traced time before failure is as fast as Naive Q(lambda)",
@@ -792,17 +881,19 @@ EXPERIMENTS: dict[str, Experiment] = {
                                  "Naive Q(lambda), 500-turn criterion", "similar"),
                            Claim("traced time before failure is faster than plain (500-turn criterion)",
                                  "Time before failure with traces, 500-turn criterion",
-                                 "Time before failure, 500-turn criterion"))),
+                                 "Time before failure, 500-turn criterion"),
+                           Claim("traced time before failure is faster than Q-learning (SOM)",
+                                 "Time before failure with traces, SOM", "Q-learning, SOM"),
+                           Claim("traced time before failure is as fast as Naive Q(lambda) (SOM)",
+                                 "Time before failure with traces, SOM", "Naive Q(lambda), SOM", "similar"))),
         Experiment("000-fig2", "Wall following, Naive Q(lambda) + Fuzzy ART: learning time against vigilance",
                    "000 Fig. 2", _fig2, "No CC: the inputs as they are (raw); normalised inputs (a / |a|) lose the "
                    "distance to the wall and never learned. Paper: valid range about [0.900, 0.950], best about "
                    "0.9125; complement coding helps away from the best vigilance.", "vigilance",
                    claims=(Claim("complement coding does not change the time at the best vigilance",
                                  "rho 0.9125 CC", "rho 0.9125 no CC", "similar"),
-                           Claim("complement coding helps away from the best vigilance", "rho 0.85 CC",
-                                 "rho 0.85 no CC"),
-                           Claim("complement coding helps away from the best vigilance", "rho 0.95 CC",
-                                 "rho 0.95 no CC"))),
+                           *[Claim("complement coding helps away from the best vigilance", f"rho {rho} CC",
+                                   f"rho {rho} no CC") for rho in (0.85, 0.875, 0.925, 0.95)])),
         Experiment("000-table2", "Door traversal, Naive Q(lambda): fixed grid against Fuzzy ART",
                    "000 Table 2", _table2, "Learned: 10 traversals in a row. SOM: the wall-following SOM of "
                    "000-table1 (the paper used the same one); fixed grid: 8 sectors near/far, 256 states.",
@@ -816,6 +907,9 @@ EXPERIMENTS: dict[str, Experiment] = {
         Experiment("001-fig3", "Goal seeking, Fuzzy ART + associative memory: experience over trials",
                    "001 Fig. 3", notes="Paper: after an unstable start (X) the increment settles at a steady "
                    "level (Y); again after a disturbance, with more perceptual categories.", runner=_fig3_001),
+        Experiment("001-eta", "Goal seeking: the unstable part of the experience curve against the learning "
+                   "speed eta", "001 (checks)", notes="Paper: the size of the unstable part X strongly depends on "
+                   "eta; the larger eta, the larger X.", runner=_eta_001),
         Experiment("002-table1", "Wall following, SARSA(lambda): the room against the irregular cave",
                    "002 Table 1", _table1_002, claims=(Claim("the room is learned faster than the cave", "room",
                                                              "cave"),)),

@@ -10,7 +10,7 @@ import pytest
 from typer.testing import CliRunner
 
 from arena.sensors import LaserSettings
-from brains.assoc_memory import ReactiveNavigator, experience, navigator_actions, run_trials
+from brains.assoc_memory import ReactiveNavigator, experience, navigator_actions, run_trials, unstable_trials
 from brains.fuzzy_art import FuzzyArtSettings
 from brains.grid import STUDY_320
 from brains.papers import Condition, Experiment, run, write_outputs
@@ -123,6 +123,13 @@ def test_the_navigator_gains_experience_without_collisions() -> None:
     assert navigator.art.n_categories <= navigator.resets  # categories are learned only in important situations
     scene = navigator.memory.scene + [navigator.memory.goal[0]]
     assert all(np.linalg.norm(w) == pytest.approx(1.0) for w in scene)
+
+
+def test_the_unstable_part_ends_where_the_curve_stays_near_its_steady_level() -> None:
+    # steady level: the median of the last five, 10; -15 and 30 lie outside the 10-point band, 0 and 13 inside
+    assert unstable_trials([0, -15, 13, 30, 10, 11, 9, 12, 10]) == 4
+    assert unstable_trials([0, 10, 10, 10, 10, 10]) == 0  # settled from the first trial
+    assert unstable_trials([0, 50, -20, 10, 10, 10, 10, 40]) == 8  # the last trial is outside: never settled
 
 
 def tiny_experiment() -> Experiment:
