@@ -664,6 +664,24 @@ FIG3_TRIALS = 15
 """Trials before the ``001`` disturbance, and again after it."""
 
 
+def _increments(actions: list[int]) -> list[float]:
+    """The ``001`` experience increment per trial, ``100 (1 - N_n / N_0)`` percent, from each trial's actions."""
+    return [100.0 * (1.0 - a / actions[0]) for a in actions]
+
+
+def _each_job(job: Callable[..., dict[str, Any]], jobs: list[tuple[Any, ...]], workers: int,
+              finished: Callable[[dict[str, Any]], None]) -> None:
+    """``job(*args)`` for each of ``jobs``, in ``workers`` forked processes if more than one; ``finished`` gets each
+    result as it comes."""
+    if workers > 1:
+        with ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context("fork")) as pool:
+            for future in as_completed([pool.submit(job, *args) for args in jobs]):
+                finished(future.result())
+    else:
+        for args in jobs:
+            finished(job(*args))
+
+
 def _fig3_job(route: tuple[str, ...], repeat: int, seed: int) -> dict[str, Any]:
     """One ``001`` repeat on one route: 15 trials from scratch, then 15 with a noisy laser."""
     task = GoalSeeking(actions=navigator_actions(), route=route)
@@ -687,24 +705,18 @@ def _fig3_001(experiment: Experiment, repeats: int, seed: int, progress: Progres
     def finished(row: dict[str, Any]) -> None:
         rows.append(row)
         if progress is not None:
-            curve = [100.0 * (1.0 - a / row["actions"][0]) for a in row["actions"]]
+            curve = _increments(row["actions"])
             progress(len(rows), len(jobs),
                      f"{row['route']} #{row['repeat'] + 1}: first trial {row['actions'][0]} actions, steady "
                      f"{statistics.fmean(curve[trials - 5:trials]):.0f}%, after the disturbance "
                      f"{curve[trials]:.0f}% then {statistics.fmean(curve[-5:]):.0f}%; categories "
                      f"{row['categories'][trials - 1]} then {row['categories'][-1]}")
 
-    if workers > 1:
-        with ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context("fork")) as pool:
-            for future in as_completed([pool.submit(_fig3_job, route, repeat, seed) for route, repeat in jobs]):
-                finished(future.result())
-    else:
-        for route, repeat in jobs:
-            finished(_fig3_job(route, repeat, seed))
+    _each_job(_fig3_job, [(route, repeat, seed) for route, repeat in jobs], workers, finished)
     rows.sort(key=lambda r: (ROUTES_001.index(tuple(r["route"].split("-"))), r["repeat"]))
     curves: dict[str, list[list[float]]] = {}
     for row in rows:
-        curves.setdefault(row["route"], []).append([100.0 * (1.0 - a / row["actions"][0]) for a in row["actions"]])
+        curves.setdefault(row["route"], []).append(_increments(row["actions"]))
     head = ["Route", "N0 (actions)", "Trial 2", "Trial 5", "Steady (trials 11-15)", "First after disturbance",
             "Steady after (26-30)", "Categories before", "after", "Stuck trials"]
     lines = [f"**{experiment.paper}: {experiment.title}**", "", "| " + " | ".join(head) + " |",
@@ -776,7 +788,7 @@ def _eta_001(experiment: Experiment, repeats: int, seed: int, progress: Progress
     rows: list[dict[str, Any]] = []
 
     def finished(row: dict[str, Any]) -> None:
-        curve = [100.0 * (1.0 - a / row["actions"][0]) for a in row["actions"]]
+        curve = _increments(row["actions"])
         row["unstable"] = unstable_trials(curve)
         row["steady"] = statistics.fmean(curve[-5:])
         rows.append(row)
@@ -784,14 +796,7 @@ def _eta_001(experiment: Experiment, repeats: int, seed: int, progress: Progress
             progress(len(rows), len(jobs), f"eta {row['eta']} {row['route']} #{row['repeat'] + 1}: first trial "
                      f"{row['actions'][0]} actions, X = {row['unstable']} trials, steady {row['steady']:.0f}%")
 
-    if workers > 1:
-        with ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context("fork")) as pool:
-            for future in as_completed([pool.submit(_eta_job, route, repeat, seed, eta)
-                                        for route, repeat, eta in jobs]):
-                finished(future.result())
-    else:
-        for route, repeat, eta in jobs:
-            finished(_eta_job(route, repeat, seed, eta))
+    _each_job(_eta_job, [(route, repeat, seed, eta) for route, repeat, eta in jobs], workers, finished)
     rows.sort(key=lambda r: (r["eta"], ROUTES_001.index(tuple(r["route"].split("-"))), r["repeat"]))
     by_eta = {eta: [r for r in rows if r["eta"] == eta] for eta in LEARNING_SPEEDS_001}
     head = ["eta", "Runs", "N0 (actions), median", "Unstable part X (trials) [95% CI]", "X, median",
@@ -829,7 +834,7 @@ def _eta_001(experiment: Experiment, repeats: int, seed: int, progress: Progress
 
     def draw(ax: Any) -> None:
         for eta, mine in by_eta.items():
-            curves = [[100.0 * (1.0 - a / r["actions"][0]) for a in r["actions"]] for r in mine]
+            curves = [_increments(r["actions"]) for r in mine]
             ax.plot(range(1, FIG3_TRIALS + 1), np.median(curves, axis=0), marker=".", label=f"eta {eta:g}")
         ax.set_xlabel("trial")
         ax.set_ylabel("experience increment, median over routes and repeats (%)")
