@@ -3,6 +3,9 @@
 # functions: same behaviour, far cheaper attribute access and calls.
 
 cimport cython
+# ``math.sin`` and the like in the .py are C's libm functions here (what Python's math calls, without boxing
+# every float); ``hypot`` stays Python's own algorithm.
+from libc cimport math
 
 from arena cimport geometry, rules
 from arena.geometry cimport ArenaSpace
@@ -29,7 +32,7 @@ cdef class _RobotPeer:
 
 cdef class _BulletPeer:
     cdef public _RobotPeer owner, victim
-    cdef public object bullet, state, line
+    cdef public object bullet, state
     cdef public double x, y, last_x, last_y, heading, power, speed, step_x, step_y, victim_dx, victim_dy
     cdef public int frame
     cdef public bint active
@@ -44,7 +47,8 @@ cdef class Battle:
     cdef public long long total_turns  # a training run can pass 2**31 turns
     cdef public double inactivity_energy
     cdef public bint round_over
-    cdef public object _dead_this_turn, _uniforms, _observers, _turn_time_limit
+    cdef public object _dead_this_turn, _observers, _turn_time_limit
+    cdef public list _uniforms
     cdef public Watchdog _watchdog
     cdef public bint _halting, _painting, _sentries
     cdef public int _uniform_pos, _bullet_ids, _num_rounds
@@ -80,6 +84,7 @@ cdef class Battle:
     cdef _scan(self, _RobotPeer robot)
     cdef _dispatch_messages(self, _RobotPeer robot)
     cdef int _contestants_alive(self, team) except -1
+    cdef int _robots_alive(self) except -1
     cdef _handle_dead_robots(self)
     cdef _shutdown_turn(self)
     cdef _wake_robots(self)

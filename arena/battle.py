@@ -12,7 +12,7 @@ import math
 import traceback
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field, fields
-from math import atan2, cos, fmod, hypot, isnan, sin, tan
+from math import hypot  # Python's own algorithm, not C's (they can differ in the last bit)
 from pathlib import Path
 
 import numpy as np
@@ -251,7 +251,7 @@ class _BulletPeer:
     """The engine's side of one bullet."""
 
     __slots__ = ("owner", "bullet", "x", "y", "last_x", "last_y", "heading", "power", "speed", "step_x", "step_y",
-                 "state", "frame", "victim", "line", "active", "victim_dx", "victim_dy")
+                 "state", "frame", "victim", "active", "victim_dx", "victim_dy")
 
     def __init__(self, owner: _RobotPeer, bullet: Bullet, x: float, y: float, heading: float,
                  power: float) -> None:
@@ -262,9 +262,9 @@ class _BulletPeer:
         self.heading = heading
         self.power = power
         self.speed = rules.bullet_speed(power)
-        self.step_x = self.speed * sin(heading)
+        self.step_x = self.speed * math.sin(heading)
         """One turn's move along x: Robocode's ``v * sin(heading)``, the same value every turn."""
-        self.step_y = self.speed * cos(heading)
+        self.step_y = self.speed * math.cos(heading)
         self.state = "fired"
         self.active = True
         """Still flying: 'fired' or 'moving'."""
@@ -273,7 +273,6 @@ class _BulletPeer:
         self.victim_dx = self.victim_dy = 0.0
         """Where on its victim a bullet hit, from the victim's centre: its explosion is drawn there as the victim
         moves on (Robocode's paint position)."""
-        self.line = (x, y, x, y)
 
     def hit(self, state: str) -> None:
         """The bullet hit something ('hit_wall', 'hit_victim', 'hit_bullet'); its explosion starts."""
@@ -476,8 +475,7 @@ class Battle:
         self._move_robots()
         self._scan_robots()
         self._handle_dead_robots()
-        if (self._contestants_alive(None) if self.teams else
-                sum(1 for r in self.robots if r.alive and not r.sentry)) <= 1:
+        if (self._contestants_alive(None) if self.teams else self._robots_alive()) <= 1:
             self._shutdown_turn()
         self.inactive_turn_count += 1
         cap = self.settings.max_turns_per_round
@@ -486,8 +484,11 @@ class Battle:
         if self.round_over:
             self._finish_round()
         else:
-            with self._watchdog:
+            if self._watchdog._depth:  # run() watches the whole battle: entering again would only count
                 self._wake_robots()
+            else:
+                with self._watchdog:
+                    self._wake_robots()
             if self._halting:  # as in Robocode, a halted robot's last commands still reach the engine
                 robot: _RobotPeer
                 for robot in self.robots:
@@ -605,6 +606,15 @@ class Battle:
                     teams.add(robot.team)
         return count + len(teams)
 
+    def _robots_alive(self) -> int:
+        """Robots alive that are not sentries (what ``RobotStatus.others`` counts from)."""
+        count = 0
+        robot: _RobotPeer
+        for robot in self.robots:
+            if robot.alive and not robot.sentry:
+                count += 1
+        return count
+
     # --- randomness ---------------------------------------------------------------------------------------------
     def _uniform(self) -> float:
         """The next uniform [0, 1) draw of the battle's generator (drawn in blocks for speed)."""
@@ -707,7 +717,7 @@ class Battle:
                             robot.team, robot.teammates if robot.team is not None else None)
 
     def _start_robot(self, robot: _RobotPeer) -> None:
-        status = self._status(robot, sum(1 for r in self.robots if r.alive and not r.sentry))
+        status = self._status(robot, self._robots_alive())
         self._call_controller(robot, robot.controller.start_round, (self._statics(robot), robot.commands, status),
                               True)
 
@@ -760,7 +770,6 @@ class Battle:
                 bullet.last_x, bullet.last_y = bullet.x, bullet.y
                 bullet.x += bullet.step_x
                 bullet.y += bullet.step_y
-                bullet.line = (bullet.last_x, bullet.last_y, bullet.x, bullet.y)
                 if (bullet.x - radius <= 0 or bullet.y - radius <= 0 or bullet.x + radius >= width
                         or bullet.y + radius >= height):
                     bullet.hit("hit_wall")
@@ -780,17 +789,16 @@ class Battle:
         self.bullets = [b for b in self.bullets if b.state != "inactive"]
 
     def _check_bullet_hits_obstacle(self, bullet: _BulletPeer) -> None:
-        x0, y0, x1, y1 = bullet.line
+        x0, y0, x1, y1 = bullet.last_x, bullet.last_y, bullet.x, bullet.y  # this turn's flight
         alpha = self.space.segment_hits_obstacle(x0, y0, x1, y1)
         if alpha is None:
             return
         bullet.x, bullet.y = x0 + alpha * (x1 - x0), y0 + alpha * (y1 - y0)
-        bullet.line = (x0, y0, bullet.x, bullet.y)
         bullet.hit("hit_wall")
         self._add_event(bullet.owner, BulletMissedEvent(time=self.time, bullet=bullet.bullet))
 
     def _check_bullet_hits_robot(self, bullet: _BulletPeer) -> None:
-        x0, y0, x1, y1 = bullet.line
+        x0, y0, x1, y1 = bullet.last_x, bullet.last_y, bullet.x, bullet.y  # this turn's flight
         hit = [r for r in self.robots
                if r.alive and r is not bullet.owner
                and geometry.segment_box_bounds_overlap(x0, y0, x1, y1, r.box_x, r.box_y)
@@ -826,12 +834,13 @@ class Battle:
         bullet.victim_dx, bullet.victim_dy = bullet.x - victim.x, bullet.y - victim.y
 
     def _check_bullet_hits_bullet(self, bullet: _BulletPeer) -> None:
-        ax0, ay0, ax1, ay1 = bullet.line
+        ax0, ay0, ax1, ay1 = bullet.last_x, bullet.last_y, bullet.x, bullet.y  # this turn's flight
         other: _BulletPeer
         for other in self._shuffled(self.bullets) if len(self.bullets) > 2 else self.bullets:
             if other is bullet or not other.active or other.owner is bullet.owner:
                 continue
-            bx0, by0, bx1, by1 = other.line
+            # a bullet still flying: its last flight (this turn's, if it has moved yet)
+            bx0, by0, bx1, by1 = other.last_x, other.last_y, other.x, other.y
             if (max(ax0, ax1) < min(bx0, bx1) or max(bx0, bx1) < min(ax0, ax1)
                     or max(ay0, ay1) < min(by0, by1) or max(by0, by1) < min(ay0, ay1)):
                 continue  # the segments' bounding boxes are apart
@@ -932,12 +941,12 @@ class Battle:
         if abs(velocity) < _NEAR_DELTA and robot.is_overdriving:
             distance = 0.0
             robot.is_overdriving = False
-        if distance * velocity >= 0 or isnan(distance * velocity):
+        if distance * velocity >= 0 or math.isnan(distance * velocity):
             robot.is_overdriving = rules.stopping_distance_float(velocity) > abs(distance)
         commands.distance_remaining = distance - velocity
         if velocity != 0:
-            robot.x += velocity * sin(robot.heading)
-            robot.y += velocity * cos(robot.heading)
+            robot.x += velocity * math.sin(robot.heading)
+            robot.y += velocity * math.cos(robot.heading)
             self._update_box(robot)
 
     def _update_box(self, robot: _RobotPeer) -> None:
@@ -1024,7 +1033,7 @@ class Battle:
         if shape is None:
             return
         point = shape.point_query((robot.x, robot.y)).point
-        bearing = atan2(point[0] - robot.x, point[1] - robot.y) - robot.heading
+        bearing = math.atan2(point[0] - robot.x, point[1] - robot.y) - robot.heading
         self._add_event(robot, HitWallEvent(time=self.time, bearing_radians=rules.normal_relative_angle_float(bearing)))
         if robot.kind.takes_wall_damage:
             self._set_energy(robot, robot.energy - rules.wall_hit_damage(robot.velocity), reset_inactivity=False)
@@ -1041,15 +1050,15 @@ class Battle:
             if other is robot or not other.alive or not geometry.boxes_overlap(robot.box_x, robot.box_y,
                                                                                other.box_x, other.box_y):
                 continue
-            angle = atan2(other.x - robot.x, other.y - robot.y)
+            angle = math.atan2(other.x - robot.x, other.y - robot.y)
             bearing = rules.normal_relative_angle_float(angle - robot.heading)
             velocity = robot.velocity
             if not ((velocity > 0 and -_HALF_PI < bearing < _HALF_PI)
                     or (velocity < 0 and (bearing < -_HALF_PI or bearing > _HALF_PI))):
                 continue
             robot.in_collision = True
-            robot.x -= velocity * sin(robot.heading)
-            robot.y -= velocity * cos(robot.heading)
+            robot.x -= velocity * math.sin(robot.heading)
+            robot.y -= velocity * math.cos(robot.heading)
             robot.velocity = 0.0
             commands.distance_remaining = 0.0
             scored = not other.sentry and (robot.team is None or robot.team != other.team)  # no score for team fire
@@ -1133,7 +1142,7 @@ class Battle:
                 dx, dy = other.x - robot.x, other.y - robot.y
                 self._add_event(robot, _scanned_event((
                     self.time, self._name_for(robot, other), other.energy,
-                    rules.normal_relative_angle_float(atan2(dx, dy) - robot.heading), hypot(dx, dy), other.heading,
+                    rules.normal_relative_angle_float(math.atan2(dx, dy) - robot.heading), hypot(dx, dy), other.heading,
                     other.velocity, other.sentry)))
 
     def _handle_dead_robots(self) -> None:
@@ -1185,7 +1194,7 @@ class Battle:
 
     def _wake_robots(self) -> None:
         """Steps 8-9: publish each robot's status and let it think (random order)."""
-        alive = sum(1 for r in self.robots if r.alive and not r.sentry)
+        alive = self._robots_alive()
         robot: _RobotPeer
         waiting: list[_RobotPeer] = []
         for robot in self._shuffled(self.robots):
@@ -1407,8 +1416,8 @@ class Battle:
 
 def _along_heading(heading: float, fix_x: float, fix_y: float) -> tuple[float, float]:
     """Robocode's wall-hit back-off: the push out of a wall turned to lie along the robot's heading."""
-    if fmod(heading, _HALF_PI) != 0:
-        tan_heading = tan(heading)
+    if math.fmod(heading, _HALF_PI) != 0:
+        tan_heading = math.tan(heading)
         if fix_x == 0:
             fix_x = fix_y * tan_heading
         elif fix_y == 0:  # noqa: SIM114 - the branches mirror Robocode's, in its order

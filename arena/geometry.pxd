@@ -2,6 +2,9 @@
 # The per-turn geometric tests become C functions on C doubles.
 
 cimport cython
+# ``math.sin`` and the like in the .py are C's libm functions here (what Python's math calls, without boxing
+# every float); ``hypot`` stays Python's own algorithm.
+from libc cimport math
 
 from arena cimport rules
 

@@ -9,7 +9,7 @@ are plain arithmetic here, so they match the real engine to the last bit.
 from __future__ import annotations
 
 import math
-from math import asin, atan2, cos, hypot, sin, sqrt
+from math import hypot  # Python's own algorithm, not C's (they can differ in the last bit)
 
 import pymunk
 
@@ -228,9 +228,9 @@ def sector_intersects_box(cx: float, cy: float, radius: float, start: float, swe
         return False
     if abs(dx) <= half and abs(dy) <= half:
         return True  # the box covers the centre of the sector
-    bearing = atan2(dx, dy)
+    bearing = math.atan2(dx, dy)
     if distance > _HALF_DIAGONAL:  # farther than the box's corners: it spans less than 180 degrees
-        spread = asin(_HALF_DIAGONAL / distance)
+        spread = math.asin(_HALF_DIAGONAL / distance)
         lo = (sweep if sweep < 0.0 else 0.0) - spread
         hi = (sweep if sweep > 0.0 else 0.0) + spread
         offset = rules.normal_relative_angle_float(bearing - start)
@@ -239,19 +239,19 @@ def sector_intersects_box(cx: float, cy: float, radius: float, start: float, swe
     if sweep != 0.0 and distance <= radius and _angle_in_sweep(bearing, start, sweep):
         return True  # the box's centre is inside the sector
     left, bottom, right, top = tx - half, ty - half, tx + half, ty + half
-    start_x, start_y = cx + radius * sin(start), cy + radius * cos(start)
+    start_x, start_y = cx + radius * math.sin(start), cy + radius * math.cos(start)
     if segment_intersects_box(cx, cy, start_x, start_y, left, bottom, right, top):
         return True
     if sweep == 0.0:
         return False
-    end_x, end_y = cx + radius * sin(start + sweep), cy + radius * cos(start + sweep)
+    end_x, end_y = cx + radius * math.sin(start + sweep), cy + radius * math.cos(start + sweep)
     if segment_intersects_box(cx, cy, end_x, end_y, left, bottom, right, top):
         return True
     for corner in range(4):  # left-bottom, left-top, right-bottom, right-top
         px = left if corner < 2 else right
         py = bottom if corner % 2 == 0 else top
         ddx, ddy = px - cx, py - cy
-        if hypot(ddx, ddy) <= radius and _angle_in_sweep(atan2(ddx, ddy), start, sweep):
+        if hypot(ddx, ddy) <= radius and _angle_in_sweep(math.atan2(ddx, ddy), start, sweep):
             return True
     return _arc_crosses_box(cx, cy, radius, start, sweep, left, bottom, right, top)
 
@@ -269,10 +269,10 @@ def _arc_crosses_box(cx: float, cy: float, radius: float, start: float, sweep: f
         disc = b * b - 4 * a * c
         if disc < 0:
             continue
-        root = sqrt(disc)
+        root = math.sqrt(disc)
         for t in ((-b - root) / (2 * a), (-b + root) / (2 * a)):
             if 0.0 <= t <= 1.0:
                 px, py = x0 + t * dx - cx, y0 + t * dy - cy
-                if _angle_in_sweep(atan2(px, py), start, sweep):
+                if _angle_in_sweep(math.atan2(px, py), start, sweep):
                     return True
     return False

@@ -2,6 +2,12 @@
 # The formulas the engine calls every turn become C-callable (arguments stay Python objects: they take floats
 # and numpy arrays alike).
 
+# ``math.sin`` and the like in the .py are C's libm functions here (what Python's math calls, without boxing
+# every float); ``hypot`` stays Python's own algorithm.
+from libc cimport math
+
+cdef double _PI, _TWO_PI, _ACCELERATION, _DECELERATION
+
 cpdef turn_rate(velocity)
 cpdef turn_step(remaining, rate)
 cpdef bullet_damage(power)

@@ -9,6 +9,7 @@ says degrees. Headings follow Robocode: 0 is north (+y), angles grow clockwise, 
 from __future__ import annotations
 
 import math
+from math import ceil, sqrt  # Python's: an int and a ValueError where C's would give a float and a NaN
 from typing import TypeVar
 
 import numpy as np
@@ -16,7 +17,6 @@ import numpy as np
 Number = TypeVar("Number", float, np.ndarray)
 # module-level names for what the formulas use every call: a global is cheaper to reach than a module attribute
 _ndarray = np.ndarray
-_fmod = math.fmod
 _PI = math.pi
 _TWO_PI = 2 * math.pi
 
@@ -41,6 +41,7 @@ ACCELERATION = 1.0
 """Speed gained per turn when accelerating."""
 DECELERATION = 2.0
 """Speed lost per turn when braking."""
+_ACCELERATION, _DECELERATION = ACCELERATION, DECELERATION  # C doubles in the compiled build
 MAX_TURN_RATE = math.radians(10.0)
 """Body turn rate at standstill, radians per turn."""
 GUN_TURN_RATE = math.radians(20.0)
@@ -177,7 +178,7 @@ def max_velocity_for_distance(distance: Number) -> Number:
         return np.where(np.isinf(decel_time), MAX_VELOCITY, speed)
     if distance == math.inf:
         return MAX_VELOCITY
-    decel_time = max(1.0, math.ceil((math.sqrt((4 * 2 / DECELERATION) * distance + 1) - 1) / 2))
+    decel_time = max(1.0, ceil((sqrt((4 * 2 / DECELERATION) * distance + 1) - 1) / 2))
     decel_dist = (decel_time / 2.0) * (decel_time - 1) * DECELERATION
     return ((decel_time - 1) * DECELERATION) + ((distance - decel_dist) / decel_time)
 
@@ -205,8 +206,8 @@ def new_velocity_float(velocity: float, distance: float, max_velocity: float) ->
     # max_velocity_for_distance(d) >= 8 from d = 20 on, and the cap is at most 8
     goal = max_velocity if distance >= 20.0 else min(max_velocity_for_distance(distance), max_velocity)
     if velocity >= 0:
-        return max(velocity - DECELERATION, min(goal, velocity + ACCELERATION))
-    return max(velocity - ACCELERATION, min(goal, velocity + _max_decel(-velocity)))
+        return max(velocity - _DECELERATION, min(goal, velocity + _ACCELERATION))
+    return max(velocity - _ACCELERATION, min(goal, velocity + _max_decel(-velocity)))
 
 
 def _new_velocity_array(velocity: Number, distance: Number, max_velocity: Number) -> np.ndarray:
@@ -237,7 +238,7 @@ def stopping_distance_float(velocity: float) -> float:
     distance = 0.0
     speed = abs(velocity)
     while speed > 0:
-        speed = speed - DECELERATION if speed > DECELERATION else 0.0  # new_velocity(speed, 0), unrolled
+        speed = speed - _DECELERATION if speed > _DECELERATION else 0.0  # new_velocity(speed, 0), unrolled
         distance += speed
     return distance
 
@@ -254,7 +255,7 @@ def normal_absolute_angle(angle: Number) -> Number:
 
 def normal_absolute_angle_float(angle: float) -> float:
     """:func:`normal_absolute_angle` of one float (the engine's per-turn path: a C function when compiled)."""
-    angle = _fmod(angle, _TWO_PI)
+    angle = math.fmod(angle, _TWO_PI)
     return angle if angle >= 0 else angle + _TWO_PI
 
 
@@ -269,7 +270,7 @@ def normal_relative_angle(angle: Number) -> Number:
 
 def normal_relative_angle_float(angle: float) -> float:
     """:func:`normal_relative_angle` of one float (the engine's per-turn path: a C function when compiled)."""
-    angle = _fmod(angle, _TWO_PI)
+    angle = math.fmod(angle, _TWO_PI)
     if angle >= 0:
         return angle if angle < _PI else angle - _TWO_PI
     return angle if angle >= -_PI else angle + _TWO_PI
@@ -280,7 +281,7 @@ def normal_absolute_angle_degrees(angle: Number) -> Number:
     if isinstance(angle, _ndarray):
         angle = np.fmod(angle, 360.0)
         return np.where(angle >= 0, angle, angle + 360.0)
-    angle = _fmod(angle, 360.0)
+    angle = math.fmod(angle, 360.0)
     return angle if angle >= 0 else angle + 360.0
 
 
@@ -290,7 +291,7 @@ def normal_relative_angle_degrees(angle: Number) -> Number:
         angle = np.fmod(angle, 360.0)
         return np.where(angle >= 0, np.where(angle < 180.0, angle, angle - 360.0),
                         np.where(angle >= -180.0, angle, angle + 360.0))
-    angle = _fmod(angle, 360.0)
+    angle = math.fmod(angle, 360.0)
     if angle >= 0:
         return angle if angle < 180.0 else angle - 360.0
     return angle if angle >= -180.0 else angle + 360.0

@@ -3,6 +3,9 @@
 # round calls them every turn.
 
 cimport cython
+# ``math.sin`` and the like in the .py are C's libm functions here (what Python's math calls, without boxing
+# every float); ``hypot`` stays Python's own algorithm.
+from libc cimport math
 
 from arena cimport rules
 

@@ -27,6 +27,7 @@ from __future__ import annotations
 import enum
 import math
 from dataclasses import dataclass
+from math import hypot  # Python's own algorithm, not C's (they can differ in the last bit)
 from typing import NamedTuple
 
 from arena import rules
@@ -203,7 +204,7 @@ def aim(x: float, y: float, enemy: EnemyTrack, power: float, time: int, width: f
     while True:
         if catch_up > 0:
             catch_up -= 1
-        elif flight < 200 and flight * speed < math.hypot(px - x, py - y):
+        elif flight < 200 and flight * speed < hypot(px - x, py - y):
             flight += 1
         else:
             break
@@ -224,7 +225,7 @@ def aim(x: float, y: float, enemy: EnemyTrack, power: float, time: int, width: f
 def on_target(x: float, y: float, gun_heading: float, aim_heading: float, enemy: EnemyTrack,
               tolerance: float) -> bool:
     """Whether a bullet along ``gun_heading`` is close enough to ``aim_heading`` to fire."""
-    distance = max(math.hypot(enemy.x - x, enemy.y - y), 1.0)
+    distance = max(hypot(enemy.x - x, enemy.y - y), 1.0)
     allowed = tolerance * math.atan(_SIZE / distance)
     return abs(rules.normal_relative_angle_float(aim_heading - gun_heading)) <= allowed
 
@@ -240,7 +241,7 @@ def orders(action: int, x: float, y: float, heading: float, gun_heading: float, 
         body_turn, distance = steer(action, x, y, heading, width / 2, height / 2)
         return _new_tuple(Orders, (distance, body_turn, 0.0, _TWO_PI, None))
     body_turn, distance = steer(action, x, y, heading, enemy.x, enemy.y)
-    power = rule.power(math.hypot(enemy.x - x, enemy.y - y), energy)
+    power = rule.power(hypot(enemy.x - x, enemy.y - y), energy)
     gun_target = aim(x, y, enemy, power, time, width, height, rule.aim)
     fire = (power > 0 and gun_heat == 0 and time - enemy.time <= rule.max_scan_age
             and on_target(x, y, gun_heading, gun_target, enemy, rule.aim_tolerance))
@@ -251,7 +252,7 @@ def orders(action: int, x: float, y: float, heading: float, gun_heading: float, 
 def study_state(x: float, y: float, enemy_x: float, enemy_y: float, width: float,
                 height: float) -> tuple[float, float, float, float]:
     """The raw study state: x / width, y / height, distance (px) and absolute bearing (rad) to the enemy."""
-    return x / width, y / height, math.hypot(enemy_x - x, enemy_y - y), bearing_to(x, y, enemy_x, enemy_y)
+    return x / width, y / height, hypot(enemy_x - x, enemy_y - y), bearing_to(x, y, enemy_x, enemy_y)
 
 
 def quantise(state: tuple[float, float, float, float]) -> tuple[int, int, int, int]:
