@@ -9,7 +9,7 @@ actions. Each brain encodes the raw features its own way (the table quantises th
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Protocol, runtime_checkable
 
@@ -50,6 +50,11 @@ class StateLayout:
 
     features: tuple[Feature, ...]
     """The features in the order of the raw state vector."""
+    _bins: tuple[tuple[float, int, float], ...] = field(init=False, repr=False, compare=False)
+    """(low, levels, high - low) per feature, for :meth:`index` (several times per decision)."""
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "_bins", tuple((f.low, f.levels, f.high - f.low) for f in self.features))
 
     @property
     def shape(self) -> tuple[int, ...]:
@@ -70,9 +75,8 @@ class StateLayout:
         """The flat table row of one raw state (C order over :attr:`shape`)."""
         values = state.tolist() if isinstance(state, np.ndarray) else state  # Python floats: faster arithmetic
         row = 0
-        for f, value in zip(self.features, values, strict=True):
-            levels = f.levels
-            level = int((value - f.low) * levels / (f.high - f.low))
+        for (low, levels, span), value in zip(self._bins, values, strict=True):
+            level = int((value - low) * levels / span)
             row = row * levels + (0 if level < 0 else levels - 1 if level >= levels else level)
         return row
 

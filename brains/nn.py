@@ -170,7 +170,11 @@ class ReplayBuffer:
 
     def sample(self, rng: np.random.Generator, count: int, newest: int) -> np.ndarray:
         """Slots of a uniform sample of ``count - 1`` transitions plus the ``newest`` one."""
-        return np.append(rng.integers(self.size, size=min(count, self.size) - 1), newest)
+        drawn = rng.integers(self.size, size=min(count, self.size) - 1)
+        slots = np.empty(len(drawn) + 1, dtype=drawn.dtype)
+        slots[:-1] = drawn
+        slots[-1] = newest
+        return slots
 
 
 def _bipolar(x: np.ndarray) -> np.ndarray:
@@ -184,6 +188,10 @@ _NUMPY_ACTIVATIONS = {
     "sigmoid": (lambda x: 1.0 / (1.0 + np.exp(-x)), lambda y: y * (1.0 - y)),
     "relu": (lambda x: np.maximum(x, 0.0), lambda y: (y > 0).astype(y.dtype)),
 }
+
+
+_ALIGN = 16
+"""Floats per 64 bytes: where each tensor's view into :attr:`NumpyTwin.parameters` starts."""
 
 
 class NumpyTwin:
@@ -201,7 +209,14 @@ class NumpyTwin:
         self.weights: list[np.ndarray] = []
         self.biases: list[np.ndarray] = []
         self.target: tuple[list[np.ndarray], list[np.ndarray]] | None = None
-        self.velocity: list[np.ndarray] | None = None
+        self.parameters = self.gradients = np.zeros(0, dtype=np.float32)
+        """Every weight and bias, and their gradients, in one flat buffer each (:attr:`weights` are views)."""
+        self._weight_gradients: list[np.ndarray] = []
+        self._bias_gradients: list[np.ndarray] = []
+        self.velocity: np.ndarray | None = None
+        """SGD's momentum buffer, laid out as :attr:`parameters`."""
+        self._target_actions: np.ndarray | None = None
+        """The target network's first layer on every action's code, plus its bias: fixed until the next sync."""
         self.pull(net)
 
     @staticmethod
@@ -215,8 +230,22 @@ class NumpyTwin:
     def pull(self, net: QNetwork) -> None:
         """Take the torch network's weights (and forget the momentum, as a new optimizer would)."""
         linears = self._linears(net)
-        self.weights = [layer.weight.detach().numpy().copy() for layer in linears]
-        self.biases = [layer.bias.detach().numpy().copy() for layer in linears]
+        tensors = [t.detach().numpy() for layer in linears for t in (layer.weight, layer.bias)]
+        # every weight and bias is a view into one flat buffer (each view 64-byte aligned, as numpy allocates):
+        # a step updates the momentum and the parameters in three operations instead of three per tensor
+        offsets = np.cumsum([0] + [-(-t.size // _ALIGN) * _ALIGN for t in tensors])
+        self.parameters = np.zeros(offsets[-1], dtype=np.float32)
+        self.gradients = np.zeros_like(self.parameters)
+        views = []
+        for tensor, start in zip(tensors, offsets[:-1], strict=True):
+            view = self.parameters[start:start + tensor.size].reshape(tensor.shape)
+            view[...] = tensor
+            views.append(view)
+        self.weights, self.biases = views[0::2], views[1::2]
+        self._weight_gradients = [self.gradients[a:a + t.size].reshape(t.shape)
+                                  for t, a in zip(tensors[0::2], offsets[0:-1:2], strict=True)]
+        self._bias_gradients = [self.gradients[a:a + t.size].reshape(t.shape)
+                                for t, a in zip(tensors[1::2], offsets[1::2], strict=True)]
         self.velocity = None
         self.sync_target()
 
@@ -231,6 +260,7 @@ class NumpyTwin:
     def sync_target(self) -> None:
         """The target network becomes a copy of the network."""
         self.target = ([w.copy() for w in self.weights], [b.copy() for b in self.biases])
+        self._target_actions = None
 
     def _inputs(self, states: np.ndarray, actions: np.ndarray | None = None) -> np.ndarray:
         """Network inputs: the states (with every action's code, or the given actions' codes)."""
@@ -252,12 +282,19 @@ class NumpyTwin:
 
     def values(self, states: np.ndarray, target: bool = False) -> np.ndarray:
         """Q(s, .) of encoded states, ``(n, n_actions)``, by the network or its target."""
-        weights, biases = self.target if target and self.target is not None else (self.weights, self.biases)
+        use_target = target and self.target is not None
+        weights, biases = self.target if use_target else (self.weights, self.biases)  # type: ignore[misc]
         if self.codes is None:
             return self._forward(states, weights, biases)[0]
-        # the first layer of every (state, action) pair: the state's part once, plus each action's part
+        # the first layer of every (state, action) pair: the state's part once, plus each action's part (the
+        # target's is the same until its next sync: computed once)
         first, columns = weights[0], states.shape[1]
-        x = self.activate((states @ first[:, :columns].T)[:, None, :] + (self.codes @ first[:, columns:].T + biases[0]))
+        actions = self._target_actions if use_target else None
+        if actions is None:
+            actions = self.codes @ first[:, columns:].T + biases[0]
+            if use_target:
+                self._target_actions = actions
+        x = self.activate((states @ first[:, :columns].T)[:, None, :] + actions)
         for weight, bias in zip(weights[1:-1], biases[1:-1], strict=True):
             x = self.activate(x @ weight.T + bias)
         return (x @ weights[-1].T + biases[-1])[..., 0]
@@ -274,21 +311,19 @@ class NumpyTwin:
             grad_out[np.arange(n), actions] = -error / n
         else:
             grad_out[:, 0] = -error / n
-        grads: list[tuple[np.ndarray, np.ndarray]] = []
         delta = grad_out
         for layer in range(len(self.weights) - 1, -1, -1):
-            grads.append((delta.T @ seen[layer], delta.sum(axis=0)))
+            np.matmul(delta.T, seen[layer], out=self._weight_gradients[layer])
+            np.sum(delta, axis=0, out=self._bias_gradients[layer])
             if layer:
                 delta = (delta @ self.weights[layer]) * self.slope(seen[layer])
-        grads.reverse()
+        # torch.optim.SGD on every tensor at once (element for element the same float32 operations)
         if self.velocity is None:  # torch's first step: the buffer is the gradient itself
-            self.velocity = [g for pair in grads for g in pair]
+            self.velocity = self.gradients.copy()
         else:
-            self.velocity = [momentum * v + g for v, g in zip(self.velocity, (g for pair in grads for g in pair),
-                                                             strict=True)]
-        params = [p for pair in zip(self.weights, self.biases, strict=True) for p in pair]
-        for param, velocity in zip(params, self.velocity, strict=True):
-            param -= learning_rate * velocity
+            self.velocity *= momentum
+            self.velocity += self.gradients
+        self.parameters -= learning_rate * self.velocity
         return float(error[-1])
 
 
@@ -322,6 +357,8 @@ class QNetworkBrain:
         self._low = np.array([f.low for f in layout.features])
         self._width = np.array([f.width for f in layout.features])
         """:meth:`StateLayout.scaled`'s offsets and bin widths, kept: the network encodes states every decision."""
+        self._scales = tuple((f.low, f.width) for f in layout.features)
+        """The same as Python floats, for :meth:`encode` of one state (the same float64 arithmetic)."""
         self.twin = NumpyTwin(self.net, self.settings.activation) if NumpyTwin.supports(self.settings) else None
         """The numpy twin that plays and learns online (None: torch does, for Adam and ``net-per-action``)."""
 
@@ -334,6 +371,12 @@ class QNetworkBrain:
     # --- inputs --------------------------------------------------------------------------------------------
     def encode(self, states: np.ndarray) -> np.ndarray:
         """Raw states (``(n, features)`` or one state) to the network's inputs, float32 ``(n, features)``."""
+        if (type(states) is np.ndarray and states.ndim == 1 and states.dtype == np.float64
+                and len(states) == len(self._scales) and not self.settings.quantised_inputs):
+            # one state, every decision: Python float64 arithmetic is numpy's, element for element, at a third
+            # of the cost of numpy's per-call overhead on four numbers
+            row = [(value - low) / width for value, (low, width) in zip(states.tolist(), self._scales, strict=True)]
+            return np.array([row], dtype=np.float32)
         states = np.atleast_2d(np.asarray(states, dtype=np.float64))
         if self.settings.quantised_inputs:
             states = self._centres[[self.layout.index(s) for s in states]]
@@ -351,6 +394,8 @@ class QNetworkBrain:
         """Greedy action, or epsilon-greedy when ``explore``."""
         if explore and self.rng.random() < self.epsilon:
             return int(self.rng.integers(self.n_actions))
+        if self.twin is not None:  # q_values without its float64 copy: the same argmax
+            return int(self.twin.values(self.encode(state))[0].argmax())
         return int(np.argmax(self.q_values(state)))
 
     def learn(self, transition: Transition) -> float:
