@@ -35,7 +35,7 @@ cdef class _BulletPeer:
     cdef public object bullet, state
     cdef public double x, y, last_x, last_y, heading, power, speed, step_x, step_y, victim_dx, victim_dy
     cdef public int frame
-    cdef public bint active
+    cdef public bint active, exposed
 
     cdef hit(self, str state)
     cdef sync(self)

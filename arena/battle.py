@@ -251,7 +251,7 @@ class _BulletPeer:
     """The engine's side of one bullet."""
 
     __slots__ = ("owner", "bullet", "x", "y", "last_x", "last_y", "heading", "power", "speed", "step_x", "step_y",
-                 "state", "frame", "victim", "active", "victim_dx", "victim_dy")
+                 "state", "frame", "victim", "active", "victim_dx", "victim_dy", "exposed")
 
     def __init__(self, owner: _RobotPeer, bullet: Bullet, x: float, y: float, heading: float,
                  power: float) -> None:
@@ -273,15 +273,21 @@ class _BulletPeer:
         self.victim_dx = self.victim_dy = 0.0
         """Where on its victim a bullet hit, from the victim's centre: its explosion is drawn there as the victim
         moves on (Robocode's paint position)."""
+        self.exposed = True
+        """Some robot may hold ``bullet``: its controller made it, or an event carried it. The engine's own bullet
+        object of a controller that made none reaches a robot only in the event of its hit."""
 
     def hit(self, state: str) -> None:
         """The bullet hit something ('hit_wall', 'hit_victim', 'hit_bullet'); its explosion starts."""
         self.state = state
         self.active = False
         self.frame = 0
+        self.exposed = True  # every hit is told in an event that carries the bullet
 
     def sync(self) -> None:
-        """Update the bot-side bullet object, as Robocode's bullet status updates do."""
+        """Update the bot-side bullet object, as Robocode's bullet status updates do (if anyone can see it)."""
+        if not self.exposed:
+            return
         bullet = self.bullet
         bullet.x = self.x
         bullet.y = self.y
@@ -750,12 +756,15 @@ class Battle:
             heading = assist_angle
         else:
             heading = robot.gun_heading
-        if not isinstance(bullet, Bullet):
+        supplied = isinstance(bullet, Bullet)
+        if not supplied:
             self._bullet_ids += 1
             bullet = Bullet(heading, robot.x, robot.y, power, robot.name, bullet_id=self._bullet_ids)
         bullet.heading_radians = heading
         bullet.power = power
-        self.bullets.append(_BulletPeer(robot, bullet, robot.x, robot.y, heading, power))
+        peer = _BulletPeer(robot, bullet, robot.x, robot.y, heading, power)
+        peer.exposed = supplied
+        self.bullets.append(peer)
 
     def _update_bullets(self) -> None:
         """Step 3: move every bullet one step and test it against walls, robots and bullets."""

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from math import hypot  # Python's own algorithm (C's can differ in the last bit)
 from typing import TYPE_CHECKING
 
 from bots import AdvancedRobot, colors
@@ -35,7 +36,7 @@ def circle_is_open(cx: float, cy: float, width: float, height: float) -> bool:
     """True if the stick, held out along the spin circle around (cx, cy), stays inside the walls all round."""
     # Every tip lies hypot(RADIUS, STICK) from the centre. On a small field, settle for a centre that is
     # 2 radii or less from the middle, so that there is always room to spin.
-    reach = min(HALF + math.hypot(RADIUS, STICK), width / 2 - 2 * RADIUS, height / 2 - 2 * RADIUS)
+    reach = min(HALF + hypot(RADIUS, STICK), width / 2 - 2 * RADIUS, height / 2 - 2 * RADIUS)
     return reach <= cx <= width - reach and reach <= cy <= height - reach
 
 
