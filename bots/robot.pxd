@@ -16,7 +16,7 @@ cdef class _EventManager:
     cpdef process_events(self, time)
 
 cdef class Robot:
-    cdef public object _controller, _statics, _status, _saved, out, random, _graphics
+    cdef public object _controller, _statics, _status, _saved, out, _random, _random_seed, _graphics
     cdef public Commands _commands
     cdef public _EventManager _events
     cdef public double _fired_energy, _fired_heat

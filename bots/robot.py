@@ -550,9 +550,23 @@ class Robot:
         self._painting = False
         self._set_painting(controller.painting)
         self.out = BotOutput()
-        seed = np.random.SeedSequence(entropy=controller.entropy, spawn_key=(statics.index, status.round_num))
-        self.random = np.random.default_rng(seed)
-        """This bot's own random generator, seeded from the battle's seed."""
+        self._random = None
+        self._random_seed = (controller.entropy, (statics.index, status.round_num))
+
+    @property
+    def random(self) -> np.random.Generator:
+        """This bot's own random generator, seeded from the battle's seed and the bot's index and round.
+
+        Made at its first use in a round: most bots never draw, and a generator costs more than a dozen turns.
+        """
+        if self._random is None and self._random_seed is not None:
+            entropy, spawn_key = self._random_seed
+            self._random = np.random.default_rng(np.random.SeedSequence(entropy=entropy, spawn_key=spawn_key))
+        return self._random
+
+    @random.setter
+    def random(self, generator: np.random.Generator) -> None:
+        self._random = generator
 
     def execute_turn(self) -> None:
         """End this turn: hand the commands to the engine and process the next turn's events."""
