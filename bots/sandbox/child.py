@@ -147,6 +147,8 @@ class _Player:
         self.spin = 0.0
         """Seconds to poll for the engine's next message before sleeping (see SandboxSettings.spin_seconds)."""
         self.colors: tuple = (None,) * 5
+        self.held_messages: list[tuple[str | None, bytes]] = []
+        """Team messages over one answer's budget, sent with the next answers."""
 
     def serve(self) -> None:
         poller = select.poll()
@@ -199,8 +201,21 @@ class _Player:
                 self.colors = colors
             errors = self.controller.take_handler_errors()
             ops = self.controller.paint_ops if self.controller.painting else ()
+            messages = self._team_messages()
             os.write(self.write_fd, protocol.frame(protocol.pack_commands(self.commands, failure, lines, colors,
-                                                                          errors, ops)))
+                                                                          errors, ops, messages)))
+
+    def _team_messages(self) -> list[tuple[str | None, bytes]]:
+        """The team messages sent since the last answer, up to ``protocol.MAX_TEAM_BYTES`` (the rest wait)."""
+        self.held_messages += self.controller.take_messages()
+        sent, total = 0, 0
+        for _, data in self.held_messages:
+            if total + len(data) > protocol.MAX_TEAM_BYTES:
+                break
+            total += len(data)
+            sent += 1
+        messages, self.held_messages = self.held_messages[:sent], self.held_messages[sent:]
+        return messages
 
     def _apply(self, state: tuple) -> None:
         """The engine's copy of the command set, as it left it after the turn (remaining amounts counted down)."""

@@ -111,6 +111,8 @@ class SandboxController:
         self.entropy = entropy
         self._commands: Commands | None = None
         self._bullets: dict[int, Bullet] = {}
+        self._messages: list[tuple[str | None, bytes]] = []
+        """Team messages from the bot's last answer, until the engine takes them."""
         self._sent: dict[int, tuple] = {}
         self._statics: RobotStatics | None = None
         self._data_dir: Path | None = None
@@ -177,6 +179,7 @@ class SandboxController:
     def start_round(self, statics: RobotStatics, commands: Commands, status: RobotStatus) -> None:
         self._commands = commands
         self.paint_ops = ()
+        self._messages = []
         self._bullets.clear()
         self._sent.clear()
         if self._statics is None:
@@ -269,7 +272,7 @@ class SandboxController:
         commands = self._commands
         assert commands is not None
         try:
-            fired, failure, lines, (count, errors), ops = protocol.unpack_commands(answer, commands)
+            fired, failure, lines, (count, errors), ops, messages = protocol.unpack_commands(answer, commands)
         except protocol.ProtocolError as exc:
             _kill(self._process)
             self._gone = f"the bot's process broke the sandbox protocol ({exc}) and was stopped"
@@ -277,6 +280,7 @@ class SandboxController:
             return
         if self.painting:
             self.paint_ops = ops
+        self._messages += messages
         if fired is not None:
             statics = self._statics
             assert statics is not None
@@ -292,6 +296,11 @@ class SandboxController:
         if count:
             self._handler_exceptions += count
             self._handler_errors += errors[:max(0, MAX_KEPT_HANDLER_ERRORS - len(self._handler_errors))]
+
+    def take_messages(self) -> list[tuple[str | None, bytes]]:
+        """The team messages the bot's process sent since the last call, as it pickled them (relayed unread)."""
+        messages, self._messages = self._messages, []
+        return messages
 
     def take_handler_errors(self) -> tuple[int, list[tuple[int, str, str]]]:
         """The handler exceptions the bot's process reported since the last call (see ``BotController``)."""

@@ -14,6 +14,7 @@ import struct
 
 from arena import paint
 from arena.controller import Commands
+from bots.team import MAX_MESSAGE_SIZE
 
 MAX_MESSAGE = 1 << 18
 """The largest message the engine reads from a child (bytes); a longer one is a protocol violation."""
@@ -36,7 +37,7 @@ _HEADER = struct.Struct("<I")
 _LOADED = struct.Struct("<B")
 # remaining move and turns, max velocity, max turn rate; four adjust flags and scan; which extras follow
 _COMMANDS = struct.Struct("<6d5BB")
-_HAS_FIRE, _HAS_COLORS, _HAS_FAILURE, _HAS_LINES, _HAS_ERRORS, _HAS_PAINT = 1, 2, 4, 8, 16, 32
+_HAS_FIRE, _HAS_COLORS, _HAS_FAILURE, _HAS_LINES, _HAS_ERRORS, _HAS_PAINT, _HAS_MESSAGES = 1, 2, 4, 8, 16, 32, 64
 # the bullet fired: power, assist flag and angle, the bullet's heading, x, y and id
 _FIRE = struct.Struct("<dBd3dq")
 # five colours (body, gun, radar, bullet, scan): flag, r, g, b
@@ -47,6 +48,10 @@ _LENGTH = struct.Struct("<I")
 _ERRORS = struct.Struct("<IH")  # handler exceptions since the last answer, how many of them follow in full
 _ERROR_TIME = struct.Struct("<i")
 MAX_ERRORS = 100
+MAX_TEAM_BYTES = 128 * 1024
+"""Team messages one answer carries at most, in bytes (pickled); a bot's process holds the rest for its next answer."""
+_RECIPIENT = 200
+"""Longest recipient name a team message may name."""
 """Handler exceptions a child may send in full with one answer."""
 # one paint operation: its kind's code, colour (r, g, b, alpha), stroke width, how many numbers follow
 _PAINT_OP = struct.Struct("<5BfH")
@@ -136,16 +141,19 @@ def pack_load_failed(message: str) -> bytes:
 
 
 def pack_commands(commands: Commands, failure: str | None, lines: list[str], colors: tuple | None,
-                  errors: tuple[int, list[tuple[int, str, str]]] = (0, []), ops: tuple = ()) -> bytes:
+                  errors: tuple[int, list[tuple[int, str, str]]] = (0, []), ops: tuple = (),
+                  messages: list[tuple[str | None, bytes]] = ()) -> bytes:  # type: ignore[assignment]
     """The answer to a turn: the command set, then what is new, if anything: colours, failure text, console lines,
-    handler exceptions, paint operations (``arena.paint.PaintOp``, sent only while painting is on).
+    handler exceptions, paint operations (``arena.paint.PaintOp``, sent only while painting is on), team messages
+    as (recipient or None, pickled message): bytes the engine relays to teammates and never unpickles.
 
     ``colors`` is the robot's (body, gun, radar, bullet, scan) when they changed since the last answer; ``errors``
     the count of handler exceptions since then and the first of them as (turn, event class, exception text).
     """
     power = commands.fire_power
     extras = (_HAS_COLORS if colors is not None else 0) | (_HAS_FAILURE if failure else 0) | (
-        _HAS_LINES if lines else 0) | (_HAS_ERRORS if errors[0] else 0) | (_HAS_PAINT if ops else 0)
+        _HAS_LINES if lines else 0) | (_HAS_ERRORS if errors[0] else 0) | (_HAS_PAINT if ops else 0) | (
+        _HAS_MESSAGES if messages else 0)
     if power is None:
         body = _COMMANDS.pack(
             commands.distance_remaining, commands.body_turn_remaining, commands.gun_turn_remaining,
@@ -189,6 +197,11 @@ def pack_commands(commands: Commands, failure: str | None, lines: list[str], col
                       struct.pack(f"<{len(values)}d", *values)]
             if op.kind == "string":
                 parts.append(_text(op.text, paint.MAX_TEXT))
+    if messages:
+        parts.append(_COUNT.pack(len(messages)))
+        for recipient, data in messages:
+            parts += [_LOADED.pack(recipient is not None), _text(recipient or "", _RECIPIENT), _LENGTH.pack(len(data)),
+                      data]
     return b"".join(parts)
 
 
@@ -243,9 +256,10 @@ class FiredBullet:
 
 
 def unpack_commands(data: bytes, commands: Commands
-                    ) -> tuple[FiredBullet | None, str | None, list[str], tuple, tuple[paint.PaintOp, ...]]:
+                    ) -> tuple[FiredBullet | None, str | None, list[str], tuple, tuple[paint.PaintOp, ...],
+                               list[tuple[str | None, bytes]]]:
     """Copy a COMMANDS answer into ``commands``; returns (bullet fired, failure, console lines, handler errors,
-    paint operations).
+    paint operations, team messages).
 
     The handler errors are (count, [(turn, event class, exception text), ...]), as ``pack_commands`` takes them.
     """
@@ -262,7 +276,7 @@ def unpack_commands(data: bytes, commands: Commands
     if extras == 0 and len(data) == 1 + _COMMANDS.size:  # the usual turn: nothing fired, nothing new
         commands.fire_power = None
         commands.fire_assist_angle = None
-        return None, None, [], _NO_ERRORS, ()
+        return None, None, [], _NO_ERRORS, (), []
     reader = Reader(data)
     reader.pos = 1 + _COMMANDS.size
     fired = None
@@ -295,8 +309,24 @@ def unpack_commands(data: bytes, commands: Commands
         errors = (total, [(_ERROR_TIME.unpack(reader.take(_ERROR_TIME.size))[0], reader.text(100),
                            reader.text(MAX_LINE)) for _ in range(kept)])
     ops = _unpack_paint(reader) if extras & _HAS_PAINT else ()
+    messages = _unpack_messages(reader) if extras & _HAS_MESSAGES else []
     reader.done()
-    return fired, failure or None, lines, errors, ops
+    return fired, failure or None, lines, errors, ops, messages
+
+
+def _unpack_messages(reader: Reader) -> list[tuple[str | None, bytes]]:
+    (count,) = _COUNT.unpack(reader.take(_COUNT.size))
+    messages: list[tuple[str | None, bytes]] = []
+    total = 0
+    for _ in range(count):
+        (named,) = _LOADED.unpack(reader.take(_LOADED.size))
+        recipient = reader.text(_RECIPIENT)
+        (size,) = _LENGTH.unpack(reader.take(_LENGTH.size))
+        total += size
+        if size > MAX_MESSAGE_SIZE or total > MAX_TEAM_BYTES:
+            raise ProtocolError(f"team messages of {total:,} bytes in one answer, over the limit")
+        messages.append((recipient if named else None, reader.take(size)))
+    return messages
 
 
 def _unpack_paint(reader: Reader) -> tuple[paint.PaintOp, ...]:

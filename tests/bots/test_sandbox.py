@@ -329,3 +329,38 @@ def test_a_sandboxed_opponent_plays_in_an_environment_and_ends_with_it() -> None
     env.close()
     assert len(processes) == 2, "each episode played Walls in a sandbox of its own"
     assert all(process.poll() is not None for process in processes), "no bot process outlives its episode"
+
+
+def test_sandboxed_teammates_exchange_messages_and_the_engine_never_unpickles_them(tmp_path, monkeypatch) -> None:
+    import pickle
+
+    from bots import Team
+
+    def refuse(*args, **kwargs):
+        raise AssertionError("the engine unpickled what a bot sent")
+
+    body = """
+        from bots import TeamRobot
+
+        class Mate(TeamRobot):
+            def run(self):
+                self.broadcast_message({"from": self.get_name(), "big": "x" * 30000})
+                for _ in range(3):
+                    self.broadcast_message(("turn", self.get_time()))
+                    self.execute()
+                while True:
+                    self.execute()
+
+            def on_message_received(self, event):
+                message = event.message
+                text = message["from"] + " " + str(len(message["big"])) if isinstance(message, dict) else message
+                print("got", event.time, event.sender, text)
+        """
+    first = write_bot(tmp_path, "First", body.replace("class Mate", "class First"))
+    second = write_bot(tmp_path, "Second", body.replace("class Mate", "class Second"))
+    monkeypatch.setattr(pickle, "loads", refuse)  # in the engine's process only: the bots' run in their own
+    _, controllers = play([Team("Pair", (first, second)), "SittingDuck"])
+    got = [output_of(c) for c in controllers[:2]]
+    assert "got 1 Second (" in got[0] and "Second (" in got[0] and " 30000" in got[0], got[0]
+    assert "got 2 First (" in got[1] and "('turn', 1)" in got[1], got[1]
+    assert all(c.failure is None for c in controllers[:2])
