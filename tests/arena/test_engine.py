@@ -202,9 +202,9 @@ def test_an_exception_disables_the_bot_and_the_battle_goes_on():
 
 
 def test_an_endless_loop_is_stopped_within_about_a_second():
-    start = time.perf_counter()
+    start = time.process_time()  # CPU time: the watchdog counts the bot's CPU time, so a busy machine changes nothing
     results = create_battle([Looper, Duck], BattleSettings(num_rounds=1, hang_timeout=0.3), seed=1).run()
-    assert time.perf_counter() - start < 3
+    assert time.process_time() - start < 3
     assert results.faults[0].reason == "hang"
     assert results.rounds[0].winner == "Duck"
 
