@@ -24,6 +24,7 @@ import numpy as np
 
 from arena.maps import Map, StartArea, resolve_map
 from arena.sensors import sector_minima
+from bots.sandbox.confine import die_with_parent
 from brains.assoc_memory import NavigatorSettings, ReactiveNavigator, navigator_actions, run_trials, unstable_trials
 from brains.fuzzy_art import FuzzyArtSettings
 from brains.grid import STUDY_320, STUDY_4096, GridStates
@@ -474,7 +475,8 @@ def run_experiment(experiment: Experiment, repeats: int, seed: int, progress: Pr
 
     if workers > 1 and len(todo) > 1:
         _JOBS[:] = conditions
-        with ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context("fork")) as pool:
+        with ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context("fork"),
+                                 initializer=die_with_parent) as pool:
             futures = {pool.submit(_run_job, i, seed + repeat, seed + 10_000 + repeat): (i, repeat)
                        for i, repeat in todo}
             for future in as_completed(futures):
@@ -674,7 +676,8 @@ def _each_job(job: Callable[..., dict[str, Any]], jobs: list[tuple[Any, ...]], w
     """``job(*args)`` for each of ``jobs``, in ``workers`` forked processes if more than one; ``finished`` gets each
     result as it comes."""
     if workers > 1:
-        with ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context("fork")) as pool:
+        with ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context("fork"),
+                                 initializer=die_with_parent) as pool:
             for future in as_completed([pool.submit(job, *args) for args in jobs]):
                 finished(future.result())
     else:
