@@ -121,17 +121,22 @@ def test_a_killed_study_leaves_no_worker_running(tmp_path) -> None:
     script = tmp_path / "study.py"
     script.write_text(code)
     parent = subprocess.Popen([sys.executable, str(script), str(tmp_path / "s")], cwd=Path(__file__).parents[2])
+    kill_and_check_workers_end(parent, 3)  # the manager and two workers
+
+
+def kill_and_check_workers_end(parent: subprocess.Popen, workers: int) -> None:
+    """Wait for ``parent`` to start ``workers`` child processes, SIGKILL it, and check that they all end."""
     children: set[int] = set()
     deadline = time.monotonic() + 60
-    while len(children) < 3 and time.monotonic() < deadline:  # the manager and two workers
+    while len(children) < workers and time.monotonic() < deadline:
         time.sleep(0.2)
         children = set(_children(parent.pid))
-    assert len(children) >= 3, "the study started no workers"
+    assert len(children) >= workers, "no workers started"
     parent.kill()  # SIGKILL: nothing of the parent's runs to clean up
     parent.wait()
     deadline = time.monotonic() + 20
     while any(Path(f"/proc/{pid}").exists() and _state(pid) != "Z" for pid in children):
-        assert time.monotonic() < deadline, f"workers still running after their study was killed: {children}"
+        assert time.monotonic() < deadline, f"workers still running after their parent was killed: {children}"
         time.sleep(0.2)
 
 
