@@ -68,6 +68,9 @@ class NetSettings:
     """Copy the network to a target network every this many updates; 0 bootstraps from the network itself."""
     quantised_inputs: bool = False
     """Feed the centres of the table's bins instead of the continuous state (to mimic the table exactly)."""
+    anchor: float = 0.0
+    """L2-SP: every update also pulls each weight towards the value it had when online refinement began (the
+    network pretraining made), the loss gaining ``0.5 * anchor * sum((w - w0)^2)``; 0: no pull."""
 
     def __post_init__(self) -> None:
         if not self.hidden or any(h < 1 for h in self.hidden):
@@ -82,6 +85,8 @@ class NetSettings:
             raise ValueError(f"the learning rate must be positive, not {self.learning_rate}")
         if self.replay_size < 0 or self.target_sync < 0 or self.batch_size < 1:
             raise ValueError("replay_size and target_sync must be >= 0 and batch_size >= 1")
+        if not self.anchor >= 0:
+            raise ValueError(f"the anchor must be 0 or more, not {self.anchor}")
 
 
 class BipolarSigmoid(nn.Module):
@@ -217,6 +222,8 @@ class NumpyTwin:
         """SGD's momentum buffer, laid out as :attr:`parameters`."""
         self._target_actions: np.ndarray | None = None
         """The target network's first layer on every action's code, plus its bias: fixed until the next sync."""
+        self.anchor: np.ndarray | None = None
+        """The weights the anchor pulls towards, laid out as :attr:`parameters` (None: not set)."""
         self.pull(net)
 
     @staticmethod
@@ -227,13 +234,17 @@ class NumpyTwin:
     def _linears(self, net: QNetwork) -> list[nn.Linear]:
         return [m for m in net.nets[0] if isinstance(m, nn.Linear)]
 
+    def _tensors(self, net: QNetwork) -> list[np.ndarray]:
+        """Every weight and bias of ``net``, layer by layer, as numpy views."""
+        return [t.detach().numpy() for layer in self._linears(net) for t in (layer.weight, layer.bias)]
+
     def pull(self, net: QNetwork) -> None:
         """Take the torch network's weights (and forget the momentum, as a new optimizer would)."""
-        linears = self._linears(net)
-        tensors = [t.detach().numpy() for layer in linears for t in (layer.weight, layer.bias)]
+        tensors = self._tensors(net)
         # every weight and bias is a view into one flat buffer (each view 64-byte aligned, as numpy allocates):
         # a step updates the momentum and the parameters in three operations instead of three per tensor
         offsets = np.cumsum([0] + [-(-t.size // _ALIGN) * _ALIGN for t in tensors])
+        self._offsets = [int(o) for o in offsets[:-1]]
         self.parameters = np.zeros(offsets[-1], dtype=np.float32)
         self.gradients = np.zeros_like(self.parameters)
         views = []
@@ -261,6 +272,15 @@ class NumpyTwin:
         """The target network becomes a copy of the network."""
         self.target = ([w.copy() for w in self.weights], [b.copy() for b in self.biases])
         self._target_actions = None
+
+    def set_anchor(self, net: QNetwork | None = None) -> None:
+        """Anchor to the twin's weights now, or to ``net``'s (which has the same shape)."""
+        if net is None:
+            self.anchor = self.parameters.copy()
+            return
+        self.anchor = np.zeros_like(self.parameters)
+        for tensor, start in zip(self._tensors(net), self._offsets, strict=True):
+            self.anchor[start:start + tensor.size] = tensor.ravel()
 
     def _inputs(self, states: np.ndarray, actions: np.ndarray | None = None) -> np.ndarray:
         """Network inputs: the states (with every action's code, or the given actions' codes)."""
@@ -300,8 +320,9 @@ class NumpyTwin:
         return (x @ weights[-1].T + biases[-1])[..., 0]
 
     def step(self, states: np.ndarray, actions: np.ndarray, targets: np.ndarray, learning_rate: float,
-             momentum: float) -> float:
-        """One SGD step on the loss 0.5 mean (target - Q(s, a))^2; the last pair's error target - Q."""
+             momentum: float, anchor: float = 0.0) -> float:
+        """One SGD step on the loss 0.5 mean (target - Q(s, a))^2 (plus the anchor's pull, once set); the last
+        pair's error target - Q."""
         n = len(states)
         out, seen = self._forward(self._inputs(states, actions), self.weights, self.biases)
         values = out[np.arange(n), actions] if self.codes is None else out[:, 0]
@@ -317,6 +338,8 @@ class NumpyTwin:
             np.sum(delta, axis=0, out=self._bias_gradients[layer])
             if layer:
                 delta = (delta @ self.weights[layer]) * self.slope(seen[layer])
+        if anchor and self.anchor is not None:
+            self.gradients += np.float32(anchor) * (self.parameters - self.anchor)
         # torch.optim.SGD on every tensor at once (element for element the same float32 operations)
         if self.velocity is None:  # torch's first step: the buffer is the gradient itself
             self.velocity = self.gradients.copy()
@@ -361,6 +384,8 @@ class QNetworkBrain:
         """The same as Python floats, for :meth:`encode` of one state (the same float64 arithmetic)."""
         self.twin = NumpyTwin(self.net, self.settings.activation) if NumpyTwin.supports(self.settings) else None
         """The numpy twin that plays and learns online (None: torch does, for Adam and ``net-per-action``)."""
+        self.anchor_weights: list[torch.Tensor] | None = None
+        """What ``settings.anchor`` pulls towards (:meth:`set_anchor`); None: nothing yet, no pull."""
 
     def _make_optimizer(self) -> torch.optim.Optimizer:
         s = self.settings
@@ -417,7 +442,7 @@ class QNetworkBrain:
         if twin is not None:
             next_values = twin.values(next_states, target=self.target is not None).max(axis=1)
             targets = rewards + np.float32(s.discount) * (1.0 - dones) * next_values
-            error = twin.step(states, actions, targets.astype(np.float32), s.learning_rate, s.momentum)
+            error = twin.step(states, actions, targets.astype(np.float32), s.learning_rate, s.momentum, s.anchor)
             self.updates += 1
             if self.target is not None and self.updates % s.target_sync == 0:
                 twin.sync_target()
@@ -430,6 +455,9 @@ class QNetworkBrain:
         values = self.net(torch.from_numpy(states)).gather(1, chosen).squeeze(1)
         error = float(targets[-1] - values[-1].detach())
         loss = 0.5 * ((targets - values) ** 2).mean()
+        if s.anchor and self.anchor_weights is not None:
+            loss = loss + 0.5 * s.anchor * sum(((p - a) ** 2).sum()
+                                               for p, a in zip(self.net.parameters(), self.anchor_weights, strict=True))
         self.optimizer.zero_grad()
         loss.backward()
         self.optimizer.step()
@@ -458,6 +486,15 @@ class QNetworkBrain:
             self.twin.pull(self.net)
         if self.target is not None:
             self.target.load_state_dict(self.net.state_dict())
+
+    def set_anchor(self, start: QNetworkBrain | None = None) -> None:
+        """Make the weights now (or ``start``'s, a network of the same shape) what ``settings.anchor`` pulls
+        towards: refinement calls it on the pretrained network."""
+        source = self if start is None else start
+        source.sync_torch()
+        self.anchor_weights = [p.detach().clone() for p in source.net.parameters()]
+        if self.twin is not None:
+            self.twin.set_anchor(source.net)
 
     def sync_torch(self) -> None:
         """Write the numpy twin's weights into the torch network (and its target), as before a save."""

@@ -99,6 +99,8 @@ class StudyConfig:
     """NN replay buffer size."""
     target_sync: int = 100
     """NN target network sync period, in updates."""
+    anchor: float = 0.0
+    """NN refinement's pull towards the pretrained weights (``brains.nn.NetSettings.anchor``); 0: none."""
     max_turns: int = 2_000
     """Training rounds are cut off after this many turns."""
 
@@ -276,7 +278,8 @@ def _train_nn(job: Job, config: StudyConfig, out: Path, report: Callable[[int], 
 
     settings = TrainSettings(config.opponent, config.nn_rounds, job.seed, Exploration(*config.nn_exploration),
                              config.pilot(), config.max_turns, checkpoint_every=_save_every(config))
-    net = NetSettings(discount=config.discount, replay_size=config.replay, target_sync=config.target_sync)
+    net = NetSettings(discount=config.discount, replay_size=config.replay, target_sync=config.target_sync,
+                      anchor=config.anchor)
     started = time.perf_counter()
     train_nn(settings, paths["lut"], paths["nn"], net, refine_learning_rate=config.refine_learning_rate,
              metrics=paths["nn"].with_suffix(".csv"), cv_table=paths["nn"].with_suffix(".cv.csv"),
@@ -393,6 +396,47 @@ def _check_config(out: Path, config: StudyConfig) -> None:
                              "or the same settings to resume it")
     out.mkdir(parents=True, exist_ok=True)
     path.write_text(json.dumps(config.to_dict(), indent=1))
+
+
+NETWORK_SETTINGS = frozenset({"nn_rounds", "nn_exploration", "refine_learning_rate", "replay", "target_sync",
+                              "anchor"})
+"""The settings only the network's jobs (and the tests of its seed) depend on."""
+
+
+def copy_tables(source: Path, out: Path, config: StudyConfig) -> int:
+    """Copy the finished table jobs (both arms) and baselines of the study in ``source`` into ``out``, whose
+    study ``config`` differs from it at most in :data:`NETWORK_SETTINGS`; the number of jobs copied.
+
+    The copies are the files training would have made (the same settings and seeds give the same tables), so
+    refinement methods can be compared on the same tables without training them again. Files already in ``out``
+    are kept.
+    """
+    import shutil
+
+    source, out = Path(source), Path(out)
+    try:
+        theirs = StudyConfig.from_dict(json.loads((source / "study.json").read_text()))
+    except FileNotFoundError:
+        raise ValueError(f"{source} holds no study (no study.json)") from None
+    except (ValueError, TypeError, KeyError) as exc:
+        raise ValueError(f"{source / 'study.json'} is not a study's settings ({exc})") from None
+    differ = sorted(k for k, v in config.to_dict().items()
+                    if k not in NETWORK_SETTINGS and theirs.to_dict().get(k) != v)
+    if differ:
+        raise ValueError(f"{source} trained its tables with other settings ({', '.join(differ)}): its tables are "
+                         "not this study's")
+    finished = load_results(source)
+    jobs = [job for job in plan(config) if job.name in finished and
+            (job.kind in ("lut", "baseline") or job.kind == "eval" and job.arm != "main")]
+    (out / "results").mkdir(parents=True, exist_ok=True)
+    for job in jobs:
+        names = [f"results/{job.name}.json"]
+        if job.kind == "lut":
+            names += [f"{job.name}{suffix}" for suffix in (".npz", ".best.npz", ".checkpoints.json", ".csv")]
+        for name in names:
+            if (source / name).is_file() and not (out / name).exists():
+                shutil.copy2(source / name, out / name)
+    return len(jobs)
 
 
 def run_study(config: StudyConfig, out: Path, workers: int = 2,

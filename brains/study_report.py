@@ -261,7 +261,9 @@ def settings_table(config: StudyConfig) -> list[str]:
                "2-fold cross-validation on the table", "the same, with the action as one input 1..4; 19 hidden, "
                                                        "step 0.00001, momentum 0.9"),
         ("NN refinement", f"Q-learning, step {config.refine_learning_rate:g}, replay {config.replay:,}, batch 32, "
-                          f"target network synced every {config.target_sync} updates, gamma {config.discount:g}",
+                          f"target network synced every {config.target_sync} updates, gamma {config.discount:g}"
+                          + (f", pulled towards the pretrained weights (L2-SP, {config.anchor:g})" if config.anchor
+                             else ""),
          "online Q-learning, one update per transition"),
         ("NN exploration", f"epsilon {nn_eps[0]:g} -> {nn_eps[1]:g} over the first {nn_eps[2]:.0%}", "not given"),
         ("NN rounds per seed", f"{config.nn_rounds:,}", "about 150,000 (where it converged)"),

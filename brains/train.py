@@ -232,6 +232,11 @@ def train_nn(settings: TrainSettings, table: Path, out: Path, net: NetSettings |
     result = None
     if resume and out.is_file():
         brain = QNetworkBrain.load(out, layout=STUDY_LAYOUT)
+        if brain.settings.anchor:  # the pull is towards the pretrained network, kept beside the model
+            if not pretrained_path(out).is_file():
+                raise BrainFileError(f"{out} refines with an anchor to the pretrained network, but "
+                                     f"{pretrained_path(out)} is missing: it cannot be resumed")
+            brain.set_anchor(QNetworkBrain.load(pretrained_path(out), layout=STUDY_LAYOUT))
     else:
         lut = LookupTableBrain.load(table, layout=STUDY_LAYOUT)
         brain, result = cross_validate(lut, net, pretrain)
@@ -244,6 +249,7 @@ def train_nn(settings: TrainSettings, table: Path, out: Path, net: NetSettings |
             write_cv_table(result, Path(cv_table))
         brain.save(pretrained_path(out))
         brain.save(out)
+        brain.set_anchor()  # only pulls with settings.anchor > 0
     if result is not None and on_pretrained is not None:
         on_pretrained(result)
     if result is not None and on_checkpoint is not None:

@@ -254,6 +254,8 @@ def train_nn(
     batch_size: Annotated[int, typer.Option(help="Replay batch size.")] = 32,
     target_sync: Annotated[int, typer.Option(help="Target network sync period in updates (0: none).")] = 100,
     adam: Annotated[bool, typer.Option(help="Refine with Adam instead of SGD with momentum.")] = False,
+    anchor: Annotated[float, typer.Option(
+        help="Pull every weight towards its pretrained value online with this strength (L2-SP; 0: none).")] = 0.0,
     refine_learning_rate: Annotated[float, typer.Option(
         help="Online step size (0: keep the cross-validated one).")] = 0.0001,
     discount: Discount = 0.9,
@@ -292,7 +294,7 @@ def train_nn(
         table = LookupTableBrain.load(from_lut)
         net = NetSettings(activation=activation, head=head, action_encoding=action_encoding,  # type: ignore[arg-type]
                           optimizer="adam" if adam else "sgd", discount=discount, replay_size=replay,
-                          batch_size=batch_size, target_sync=target_sync)
+                          batch_size=batch_size, target_sync=target_sync, anchor=anchor)
         pretrain = PretrainSettings(folds, _sizes(hidden_sizes), _floats(learning_rates, "learning rate"),
                                     _floats(momenta, "momentum"), epochs)
         exploration = Exploration(epsilon_start, epsilon_end, decay_fraction)
@@ -480,6 +482,19 @@ def study(
         help="Extra LUTs trained with the seed's own rewards, to show what they teach (0: none).")] = 2,
     seed_reward_rounds: Annotated[int | None, typer.Option(
         help="Training rounds of each of those LUTs [default: by --scale]", show_default=False)] = None,
+    nn_learning_rate: Annotated[float | None, typer.Option(
+        help="The network's online step size [default: the study's]", show_default=False)] = None,
+    replay: Annotated[int | None, typer.Option(
+        help="The network's replay buffer, in transitions [default: the study's]", show_default=False)] = None,
+    target_sync: Annotated[int | None, typer.Option(
+        help="Updates between target-network syncs [default: the study's]", show_default=False)] = None,
+    anchor: Annotated[float | None, typer.Option(
+        help="Pull towards the pretrained weights while refining (L2-SP; 0: none) [default: the study's]",
+        show_default=False)] = None,
+    tables_from: Annotated[Path | None, typer.Option(
+        help="Take the finished tables, their tests and the baselines from this study folder (same settings "
+             "but the network's) instead of training them again: to compare refinement methods on the same "
+             "tables.", show_default=False)] = None,
     workers: Annotated[int, typer.Option(help="Jobs side by side [default: the machine's cores]",
                                          show_default=False)] = 0,
 ) -> None:
@@ -495,7 +510,8 @@ def study(
         fail(f"--seeds must be at least 1, not {seeds}")
     given = {"lut_rounds": lut_rounds, "nn_rounds": nn_rounds, "checkpoint_every": checkpoint_every,
              "seed_reward_rounds": seed_reward_rounds, "lut_step_exponent": lut_step_exponent,
-             "learning_rate": lut_learning_rate}
+             "learning_rate": lut_learning_rate, "refine_learning_rate": nn_learning_rate, "replay": replay,
+             "target_sync": target_sync, "anchor": anchor}
     chosen = {**SCALES[scale], **{k: v for k, v in given.items() if v is not None}}
     try:
         config = StudyConfig(opponent=opponent, seeds=tuple(range(1, seeds + 1)), final_rounds=final_rounds,
@@ -505,6 +521,14 @@ def study(
     except ValueError as exc:
         fail(str(exc))
     workers = workers or default_workers()
+    if tables_from is not None:
+        from brains.study import copy_tables
+
+        try:
+            copied = copy_tables(tables_from, out, config)
+        except ValueError as exc:
+            fail(str(exc))
+        typer.echo(f"took {copied} finished table and baseline jobs from {tables_from}", err=True)
     started = time.perf_counter()
     try:
         with _study_progress() as on_progress:

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import subprocess
 import sys
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -105,6 +106,53 @@ def test_the_numpy_twin_learns_exactly_as_torch_does(settings: NetSettings, tmp_
     assert not np.allclose(fast.q_values(STATE), QNetworkBrain(STUDY_LAYOUT, 4, settings, seed=8).q_values(STATE))
     fast.save(tmp_path / "m.pt")  # the twin's weights are what the file holds
     assert np.array_equal(QNetworkBrain.load(tmp_path / "m.pt").q_values(STATE), fast.q_values(STATE))
+
+
+def _random_transitions(count: int, seed: int = 1) -> list[Transition]:
+    rng = np.random.default_rng(seed)
+    point = lambda: np.array([rng.random(), rng.random(), rng.uniform(0, 1000), rng.uniform(0, 6.28)])  # noqa: E731
+    return [Transition(point(), int(rng.integers(4)), float(rng.normal(0, 3)), point(), step % 17 == 0)
+            for step in range(count)]
+
+
+def _distance(brain: QNetworkBrain, start: QNetworkBrain) -> float:
+    brain.sync_torch()
+    return float(sum(((p - q) ** 2).sum() for p, q in zip(brain.net.parameters(), start.net.parameters(),
+                                                           strict=True)) ** 0.5)
+
+
+def test_the_anchor_pulls_refinement_towards_the_pretrained_weights_in_the_twin_as_in_torch() -> None:
+    settings = NetSettings(hidden=(9,), replay_size=64, batch_size=16, target_sync=10, learning_rate=0.01,
+                           anchor=0.5)
+    start = QNetworkBrain(STUDY_LAYOUT, 4, settings, seed=3)
+    fast, slow = QNetworkBrain(STUDY_LAYOUT, 4, settings, seed=3), QNetworkBrain(STUDY_LAYOUT, 4, settings, seed=3)
+    free = QNetworkBrain(STUDY_LAYOUT, 4, replace(settings, anchor=0.0), seed=3)
+    slow.twin = None
+    for brain in (fast, slow, free):
+        brain.set_anchor()
+    for transition in _random_transitions(300):
+        assert fast.learn(transition) == pytest.approx(slow.learn(transition), rel=1e-4, abs=1e-4)
+        free.learn(transition)
+    assert np.allclose(fast.q_values(STATE), slow.q_values(STATE), rtol=1e-4, atol=1e-4)
+    # the pulled network moved, but stayed nearer its start than the free one
+    assert 0 < _distance(fast, start) < 0.5 * _distance(free, start)
+
+
+def test_an_anchored_refinement_resumes_towards_the_pretrained_network(tmp_path) -> None:
+    settings = NetSettings(hidden=(5,), learning_rate=0.01, anchor=1.0)
+    pretrained = QNetworkBrain(STUDY_LAYOUT, 4, settings, seed=4)
+    moved = QNetworkBrain(STUDY_LAYOUT, 4, replace(settings, anchor=0.0), seed=4)
+    for transition in _random_transitions(200, seed=2):
+        moved.learn(transition)
+    resumed = QNetworkBrain(STUDY_LAYOUT, 4, settings, seed=9)
+    moved.sync_torch()
+    resumed.net.load_state_dict(moved.net.state_dict())
+    resumed.sync_target()
+    resumed.set_anchor(pretrained)  # as train_nn does on --resume
+    before = _distance(resumed, pretrained)
+    for transition in _random_transitions(400, seed=3):
+        resumed.learn(transition)
+    assert _distance(resumed, pretrained) < before
 
 
 def test_a_table_and_a_model_given_to_the_wrong_loader_name_the_right_one(tmp_path) -> None:

@@ -92,6 +92,25 @@ def test_a_saved_study_carries_its_gun_and_settings(tiny_study) -> None:
     assert seed_table.training["pilot"]["rewards"]["hit_robot"] == -2.0
 
 
+def test_another_refinement_method_takes_the_finished_tables_and_trains_only_networks(tiny_study, tmp_path) -> None:
+    from brains.study import copy_tables
+
+    source, run = tiny_study
+    anchored = StudyConfig(**{**TINY.to_dict(), "anchor": 0.5, "replay": 100})
+    out = tmp_path / "anchored"
+    assert copy_tables(source, out, anchored) == 2 + 2 + len(BASELINES)  # lut-1, lut-2, the seed arm's two
+    again = run_study(anchored, out, workers=1)
+    assert not again.failures
+    trained = set(json.loads((out / "runs.json").read_text())[0]["jobs"])
+    assert trained == {"nn-1", "nn-2", "eval-1", "eval-2"}
+    assert again.results["lut-1"] == run.results["lut-1"]
+    assert again.results["eval-1"]["lut"] == run.results["eval-1"]["lut"]  # the same table, the same test rounds
+    with pytest.raises(ValueError, match="other settings .*lut_rounds"):
+        copy_tables(source, tmp_path / "other", StudyConfig(**{**TINY.to_dict(), "lut_rounds": 60}))
+    with pytest.raises(ValueError, match="holds no study"):
+        copy_tables(tmp_path, tmp_path / "other", TINY)
+
+
 def test_newcombe_interval_of_a_difference() -> None:
     d, low, high = difference(Rate(90, 100), Rate(70, 100))
     assert d == pytest.approx(0.2) and 0.08 < low < 0.1 and 0.3 < high < 0.32
