@@ -40,6 +40,9 @@ COMPILED = {
     "brains/pilot.py": {"annotation_typing": False},
     # the study's opponent, every turn of every training round
     "bots/samples/smooth_spin_bot.py": {"annotation_typing": False},
+    # the network's online arithmetic, a few dozen batches a round (the buffers are sized by brains.nn.KernelTwin)
+    "brains/qkernel.py": {"annotation_typing": False, "boundscheck": False, "wraparound": False,
+                          "initializedcheck": False, "cdivision": True},
 }
 DIRECTIVES = {"language_level": 3, "binding": True, "embedsignature": True}
 MANIFEST = HERE / "arena" / "_build_manifest.json"

@@ -5,8 +5,9 @@ transition. The study's own ideas for doing better are options: deeper nets, oth
 experience replay, a target network, one output per action or one net per action.
 
 Online, the network plays and learns dozens of times per round, one tiny batch at a time, where torch's fixed
-cost per call dwarfs the arithmetic of a 17-unit net.
-:class:`NumpyTwin` does those steps in numpy on the same float32 weights (a replay update measured 188 us against
+cost per call dwarfs the arithmetic of a 17-unit net. For one hidden layer (the study's) :class:`KernelTwin`
+does those steps in :mod:`brains.qkernel`'s loops, C in the compiled build; for deeper nets
+:class:`NumpyTwin` does them in numpy on the same float32 weights (a replay update measured 188 us against
 torch's 1,102 us, on a loaded machine): forward, the
 gradient of the same loss, and ``torch.optim.SGD``'s momentum rule, step for step (a test holds the two paths to
 each other). The torch module stays the model: pretraining fits it, files hold its ``state_dict``, and the
@@ -21,6 +22,7 @@ from __future__ import annotations
 import copy
 import json
 import zipfile
+from array import array
 from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Literal
@@ -350,6 +352,100 @@ class NumpyTwin:
         return float(error[-1])
 
 
+class KernelTwin(NumpyTwin):
+    """The twin of a one-hidden-layer network that plays and learns through :mod:`brains.qkernel`'s loops
+    (C in the compiled build): the same layout, loss and SGD rule as :class:`NumpyTwin`, computed in doubles
+    and stored in float32, so the compiled and the pure-Python builds agree to the last bit.
+
+    Its weights live in ``array('f')`` buffers that numpy views share (:attr:`parameters`, :attr:`weights`), so
+    torch, the fingerprints and the kernel all see the same floats.
+    """
+
+    def __init__(self, net: QNetwork, activation: str) -> None:
+        from brains import qkernel
+
+        self._kernel = qkernel
+        self._pure = not getattr(qkernel, "__file__", "").endswith((".so", ".pyd"))
+        """Pure-Python build: the kernel reads Python lists (indexing numpy arrays element by element is slow)."""
+        self.kind = qkernel.ACTIVATION_KINDS[activation]
+        super().__init__(net, activation)
+        self.code_width = 0 if self.codes is None else self.codes.shape[1]
+        self._codes = array("d", [] if self.codes is None else self.codes.astype(np.float64).ravel().tolist())
+
+    @staticmethod
+    def supports(settings: NetSettings) -> bool:
+        return NumpyTwin.supports(settings) and len(settings.hidden) == 1
+
+    def pull(self, net: QNetwork) -> None:
+        self._params = None  # NumpyTwin.pull's own sync_target must not copy the old buffer
+        super().pull(net)
+        # the same layout in array('f') buffers, numpy views on them (pull may change the network's size)
+        self._params = array("f", bytes(4 * self.parameters.size))
+        flat = np.frombuffer(self._params, dtype=np.float32)
+        flat[...] = self.parameters
+        self.parameters = flat
+        self.weights = [flat[o:o + w.size].reshape(w.shape) for o, w in zip(self._offsets[0::2], self.weights,
+                                                                           strict=True)]
+        self.biases = [flat[o:o + b.size].reshape(b.shape) for o, b in zip(self._offsets[1::2], self.biases,
+                                                                          strict=True)]
+        self._velocity = array("f", bytes(4 * flat.size))
+        self._gradient = array("d", bytes(8 * flat.size))
+        self._first = True
+        self.hidden_units = self.weights[0].shape[0]
+        self.features = self.weights[0].shape[1] - (0 if self.codes is None else self.codes.shape[1])
+        self.sync_target()
+
+    def sync_target(self) -> None:
+        if getattr(self, "_params", None) is None:  # NumpyTwin.pull's own call, before the buffers exist
+            super().sync_target()
+            return
+        self._target = array("f", self._params)
+        flat = np.frombuffer(self._target, dtype=np.float32)
+        self.target = ([flat[o:o + w.size].reshape(w.shape) for o, w in zip(self._offsets[0::2], self.weights,
+                                                                          strict=True)],
+                       [flat[o:o + b.size].reshape(b.shape) for o, b in zip(self._offsets[1::2], self.biases,
+                                                                          strict=True)])
+
+    def set_anchor(self, net: QNetwork | None = None) -> None:
+        super().set_anchor(net)
+        self._anchor = array("f", self.anchor.tobytes())
+
+    def _rows(self, states: np.ndarray) -> tuple[object, int]:
+        rows = np.ascontiguousarray(states, dtype=np.float64).reshape(len(states), -1)
+        return (rows.ravel().tolist() if self._pure else rows.ravel()), len(rows)
+
+    def values(self, states: np.ndarray, target: bool = False) -> np.ndarray:
+        rows, n = self._rows(states)
+        params = self._target if target else self._params
+        actions = self.n_actions
+        out = np.empty(n * actions, dtype=np.float64)
+        hidden = array("d", bytes(8 * (2 + actions) * self.hidden_units))
+        o = self._offsets
+        self._kernel.values(params, o[0], o[1], o[2], o[3], rows, n, self.features, self.hidden_units, actions,
+                            self._codes, self.code_width, 0 if self.codes is not None else 1, self.kind, hidden,
+                            out)
+        return out.reshape(n, actions)
+
+    def step(self, states: np.ndarray, actions: np.ndarray, targets: np.ndarray, learning_rate: float,
+             momentum: float, anchor: float = 0.0) -> float:
+        rows, n = self._rows(states)
+        chosen = np.ascontiguousarray(actions, dtype=np.int64)
+        goals = np.ascontiguousarray(targets, dtype=np.float64)
+        if self._pure:
+            chosen, goals = chosen.tolist(), goals.tolist()
+        strength = float(anchor) if anchor and self.anchor is not None else 0.0
+        o = self._offsets
+        error = self._kernel.step(self._params, self._velocity, self._gradient,
+                                  self._anchor if strength else self._params, strength, o[0], o[1], o[2], o[3],
+                                  len(self._params), rows, chosen, goals, n, self.features, self.hidden_units,
+                                  self.n_actions, self._codes, self.code_width, 0 if self.codes is not None else 1,
+                                  self.kind, float(learning_rate), float(momentum), self._first,
+                                  array("d", bytes(8 * (n + self.n_actions + 1) * self.hidden_units)))
+        self._first = False
+        self.velocity = np.frombuffer(self._velocity, dtype=np.float32)
+        return error
+
+
 class QNetworkBrain:
     """Q-learning with an MLP over the scaled state (the study's non-quantised inputs)."""
 
@@ -382,8 +478,10 @@ class QNetworkBrain:
         """:meth:`StateLayout.scaled`'s offsets and bin widths, kept: the network encodes states every decision."""
         self._scales = tuple((f.low, f.width) for f in layout.features)
         """The same as Python floats, for :meth:`encode` of one state (the same float64 arithmetic)."""
-        self.twin = NumpyTwin(self.net, self.settings.activation) if NumpyTwin.supports(self.settings) else None
-        """The numpy twin that plays and learns online (None: torch does, for Adam and ``net-per-action``)."""
+        twin = KernelTwin if KernelTwin.supports(self.settings) else NumpyTwin
+        self.twin = twin(self.net, self.settings.activation) if twin.supports(self.settings) else None
+        """The twin that plays and learns online: :class:`KernelTwin` for one hidden layer, :class:`NumpyTwin` for
+        more (None: torch does, for Adam and ``net-per-action``)."""
         self.anchor_weights: list[torch.Tensor] | None = None
         """What ``settings.anchor`` pulls towards (:meth:`set_anchor`); None: nothing yet, no pull."""
 

@@ -48,6 +48,27 @@ print(json.dumps({"compiled": c.compiled_modules(), "steps": digest.hexdigest()}
 """
 
 
+# the network's online arithmetic (brains.qkernel): a few hundred replay updates, every error and the weights
+_LEARN = """
+import hashlib, json, numpy as np, arena._compiled as c
+from brains.base import Transition
+from brains.nn import NetSettings, QNetworkBrain
+from brains.pilot import STUDY_LAYOUT
+digest = hashlib.sha256()
+for settings in (NetSettings(hidden=(17,), replay_size=64, batch_size=16, target_sync=10, anchor=0.3),
+                 NetSettings(head="action-outputs", activation="sigmoid", hidden=(6,), learning_rate=0.05)):
+    brain = QNetworkBrain(STUDY_LAYOUT, 4, settings, seed=8)
+    brain.set_anchor()
+    rng = np.random.default_rng(1)
+    for step in range(150):
+        state, after = rng.random(4) * [1, 1, 1000, 6.28], rng.random(4) * [1, 1, 1000, 6.28]
+        error = brain.learn(Transition(state, int(rng.integers(4)), float(rng.normal(0, 3)), after, step % 17 == 0))
+        digest.update(repr(error).encode())
+    digest.update(brain.twin.parameters.tobytes() + brain.q_values(state).tobytes())
+print(json.dumps({"compiled": c.compiled_modules(), "twin": type(brain.twin).__name__, "learned": digest.hexdigest()}))
+"""
+
+
 def _run(code: str, **env: str) -> subprocess.CompletedProcess:
     return subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=ROOT,
                           env={**os.environ, **env}, timeout=120)
@@ -109,6 +130,7 @@ def test_every_module_that_was_built_is_the_one_that_runs():
     import bots  # noqa: F401 - loads bots.robot
     import bots.samples.smooth_spin_bot  # noqa: F401 - the study's opponent, compiled
     import brains.pilot  # noqa: F401
+    import brains.qkernel  # noqa: F401 - the network's loops, imported when a network is made
     import envs  # noqa: F401 - loads the environments' modules
 
     suffixes = tuple(importlib.machinery.EXTENSION_SUFFIXES)
@@ -117,3 +139,12 @@ def test_every_module_that_was_built_is_the_one_that_runs():
                    if path.name.endswith(suffixes))
     stale = [name for name in built if name not in arena.compiled_modules()]
     assert not stale, f"{stale} were compiled from older sources: rebuild with `pip install -e .`"
+
+
+@needs_build
+def test_the_compiled_network_kernel_learns_as_its_source_to_the_last_bit():
+    compiled = json.loads(_run(_LEARN, TANKARENA_PURE_PYTHON="0").stdout)
+    source = json.loads(_run(_LEARN, TANKARENA_PURE_PYTHON="1").stdout)
+    assert "brains.qkernel" in compiled["compiled"] and "brains.qkernel" not in source["compiled"]
+    assert compiled["twin"] == source["twin"] == "KernelTwin"
+    assert compiled["learned"] == source["learned"]

@@ -1,6 +1,8 @@
 """The study's jobs give, bit for bit, what they gave before the fast paths: the same seed, the same table, network
 and results. The fingerprints were recorded on the engine as it was before the study's speed-ups (branch
-``study-speed``), so any change that alters a round, a reward or an update shows up here."""
+``study-speed``), so any change that alters a round, a reward or an update shows up here. The network's weights
+were recorded again when its arithmetic moved to ``brains.qkernel`` (doubles, rounded to float32 where stored,
+instead of numpy's float32): the same rounds, weights that differ in their last bits."""
 
 from __future__ import annotations
 
@@ -73,6 +75,6 @@ def test_greedy_evaluation_gives_the_recorded_results(lut_run) -> None:
 
 LUT_TABLE = "2b3e56445d5f0c2f"
 LUT_ROWS = "f6aee49016bd870a"
-NN_WEIGHTS = "8cb934ce03659e3f"
+NN_WEIGHTS = "55ae9353fdad98d6"  # re-recorded for brains.qkernel (double arithmetic): the rows are unchanged
 NN_ROWS = "7a1479b9cd1ac174"
 EVALUATION = "fdca3f0713712887"

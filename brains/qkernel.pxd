@@ -1,0 +1,35 @@
+# Cython declarations for the compiled build of qkernel.py (setup.py); the .py stays the only source.
+# The weights are float32 buffers, everything else doubles: every float read is held in a double before any
+# arithmetic, so the C loops do what the pure-Python loops do on Python floats, operation for operation.
+
+cimport cython
+from libc cimport math
+
+cdef double activate(int kind, double x) noexcept
+cdef double slope(int kind, double y) noexcept
+
+@cython.locals(h=int, f=int, base=int, acc=cython.double, w=cython.double, b=cython.double)
+cdef void _state_part(float[::1] params, int o_w1, int o_b1, double[::1] states, int row, int inputs,
+                      int features, int hidden_units, double[::1] part, int at) noexcept
+
+@cython.locals(a=int, h=int, k=int, base=int, acc=cython.double, w=cython.double)
+cdef void _code_parts(float[::1] params, int o_w1, int inputs, int features, int hidden_units, double[::1] codes,
+                      int actions, int code_width, double[::1] parts, int at) noexcept
+
+@cython.locals(h=int, base=int, acc=cython.double, w=cython.double, b=cython.double)
+cdef double _output(float[::1] params, int o_w2, int o_b2, double[::1] hidden, int at, int hidden_units,
+                    int unit) noexcept
+
+@cython.locals(r=int, a=int, h=int, inputs=int, at=int, z=cython.double)
+cpdef values(float[::1] params, int o_w1, int o_b1, int o_w2, int o_b2, double[::1] states, int n, int features,
+             int hidden_units, int actions, double[::1] codes, int code_width, int head, int kind,
+             double[::1] hidden, double[::1] out)
+
+@cython.locals(inputs=int, p=int, r=int, h=int, f=int, k=int, action=int, at=int, unit=int, base=int, row=int,
+               parts=int, own=int, z=cython.double, error=cython.double, delta=cython.double, y=cython.double,
+               w=cython.double, a=cython.double, back=cython.double, g=cython.double, v=cython.double)
+cpdef double step(float[::1] params, float[::1] velocity, double[::1] gradient, float[::1] anchor, double strength,
+                  int o_w1, int o_b1, int o_w2, int o_b2, int size, double[::1] states, long[::1] chosen,
+                  double[::1] targets, int n, int features, int hidden_units, int actions, double[::1] codes,
+                  int code_width, int head, int kind, double learning_rate, double momentum, bint first,
+                  double[::1] hidden)
