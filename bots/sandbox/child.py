@@ -190,7 +190,9 @@ class _Player:
             if self.commands.fire_power is not None and bullet is not None:
                 self.bullets[bullet.bullet_id] = bullet
             output = self.controller.output
-            lines = self.outbox + output[self.sent_output:] if self.outbox or len(output) > self.sent_output else []
+            own = f"[{self.controller.name}] "  # the engine names every line itself: send the bare text
+            lines = (self.outbox + [line.removeprefix(own) for line in output[self.sent_output:]]
+                     if self.outbox or len(output) > self.sent_output else [])
             self.sent_output = len(output)
             self.outbox.clear()
             c = self.commands.colors

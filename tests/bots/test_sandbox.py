@@ -256,6 +256,21 @@ class Importer(AdvancedRobot):
     assert not results.faults
 
 
+def test_a_sandboxed_bots_console_lines_carry_its_name_once(tmp_path) -> None:
+    spec = write_bot(tmp_path, "Talker", """
+class Talker(AdvancedRobot):
+    def run(self):
+        print("plain print")
+        self.out.println("through out")
+        while True:
+            self.execute()
+""")
+    _, controllers = play([spec, "SittingDuck"])
+    lines = controllers[0].output
+    assert "[Talker] plain print" in lines and "[Talker] through out" in lines, lines
+    assert not any(line.startswith("[Talker] [Talker]") for line in lines), lines
+
+
 def test_a_partial_sandbox_is_said_out_loud(monkeypatch: pytest.MonkeyPatch) -> None:
     import bots.sandbox as sandbox
 
