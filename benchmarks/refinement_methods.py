@@ -62,7 +62,7 @@ def report(methods: list[dict], command: str) -> str:
     first = methods[0]
     lines = ["# Refining the network online: methods compared on the same tables", "",
              f"Made by `{command}`. Each method is a `tankarena study` folder whose tables, their tests and the "
-             f"baselines were copied from `{first['folder'].name}` (`--tables-from`): the same "
+             "baselines came from one study (`--tables-from`): the same "
              f"{len(first['seeds'])} tables (seeds {', '.join(map(str, first['seeds']))}; "
              f"{first['config'].lut_rounds:,} LUT rounds each), pretrained into the same networks, refined "
              f"{first['config'].nn_rounds:,} rounds by each method. Test rounds: "
