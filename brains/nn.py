@@ -384,10 +384,7 @@ class KernelTwin(NumpyTwin):
         flat = np.frombuffer(self._params, dtype=np.float32)
         flat[...] = self.parameters
         self.parameters = flat
-        self.weights = [flat[o:o + w.size].reshape(w.shape) for o, w in zip(self._offsets[0::2], self.weights,
-                                                                           strict=True)]
-        self.biases = [flat[o:o + b.size].reshape(b.shape) for o, b in zip(self._offsets[1::2], self.biases,
-                                                                          strict=True)]
+        self.weights, self.biases = self._views(flat)
         self._velocity = array("f", bytes(4 * flat.size))
         self._gradient = array("d", bytes(8 * flat.size))
         self._first = True
@@ -400,11 +397,13 @@ class KernelTwin(NumpyTwin):
             super().sync_target()
             return
         self._target = array("f", self._params)
-        flat = np.frombuffer(self._target, dtype=np.float32)
-        self.target = ([flat[o:o + w.size].reshape(w.shape) for o, w in zip(self._offsets[0::2], self.weights,
-                                                                          strict=True)],
-                       [flat[o:o + b.size].reshape(b.shape) for o, b in zip(self._offsets[1::2], self.biases,
-                                                                          strict=True)])
+        self.target = self._views(np.frombuffer(self._target, dtype=np.float32))
+
+    def _views(self, flat: np.ndarray) -> tuple[list[np.ndarray], list[np.ndarray]]:
+        """Every weight and bias as a view into ``flat``, a buffer laid out as :attr:`parameters`."""
+        weights = [flat[o:o + w.size].reshape(w.shape) for o, w in zip(self._offsets[0::2], self.weights, strict=True)]
+        biases = [flat[o:o + b.size].reshape(b.shape) for o, b in zip(self._offsets[1::2], self.biases, strict=True)]
+        return weights, biases
 
     def set_anchor(self, net: QNetwork | None = None) -> None:
         super().set_anchor(net)
