@@ -16,17 +16,20 @@ cdef void _state_part(float[::1] params, int o_w1, int o_b1, double[::1] states,
 cdef void _code_parts(float[::1] params, int o_w1, int inputs, int features, int hidden_units, double[::1] codes,
                       int actions, int code_width, double[::1] parts, int at) noexcept
 
+@cython.locals(h=int, z=cython.double)
+cdef void _activations(int kind, double[::1] hidden, int state_at, int code_at, int out_at, int hidden_units) noexcept
+
 @cython.locals(h=int, base=int, acc=cython.double, w=cython.double, b=cython.double)
 cdef double _output(float[::1] params, int o_w2, int o_b2, double[::1] hidden, int at, int hidden_units,
                     int unit) noexcept
 
-@cython.locals(r=int, a=int, h=int, inputs=int, at=int, z=cython.double)
+@cython.locals(r=int, a=int, inputs=int, at=int)
 cpdef values(float[::1] params, int o_w1, int o_b1, int o_w2, int o_b2, double[::1] states, int n, int features,
              int hidden_units, int actions, double[::1] codes, int code_width, int head, int kind,
              double[::1] hidden, double[::1] out)
 
 @cython.locals(inputs=int, p=int, r=int, h=int, f=int, k=int, action=int, at=int, unit=int, base=int, row=int,
-               parts=int, own=int, z=cython.double, error=cython.double, delta=cython.double, y=cython.double,
+               parts=int, own=int, error=cython.double, delta=cython.double, y=cython.double,
                w=cython.double, a=cython.double, back=cython.double, g=cython.double, v=cython.double)
 cpdef double step(float[::1] params, float[::1] velocity, double[::1] gradient, float[::1] anchor, double strength,
                   int o_w1, int o_b1, int o_w2, int o_b2, int size, double[::1] states, long[::1] chosen,

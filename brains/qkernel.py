@@ -6,9 +6,9 @@ about half of a training turn. These loops do the same work element by element: 
 floats, so both builds give the same numbers to the last bit:
 
 - every weight, momentum and gradient sum is read into a double and all arithmetic is in double;
-- each result is rounded to float32 once, where it is stored (weights and the momentum buffer live in float32
-  buffers: ``array('f')`` or float32 numpy arrays);
-- ``math.tanh`` and ``math.exp`` are C's libm functions in both builds.
+- each result is rounded to float32 once, where it is stored (weights and the momentum buffer live in
+  ``array('f')`` buffers);
+- ``math.exp`` is C's libm function in both builds.
 
 Layout of ``params`` (see ``brains.nn.KernelTwin``): the first layer's weights ``W1`` (``H x I``, row-major, at
 ``o_w1``), its biases ``b1`` (``o_b1``), the output weights ``W2`` (``O x H``, ``o_w2``) and biases ``b2``
@@ -82,6 +82,16 @@ def _code_parts(params, o_w1, inputs, features, hidden_units, codes, actions, co
             parts[at + a * hidden_units + h] = acc
 
 
+def _activations(kind, hidden, state_at, code_at, out_at, hidden_units):  # noqa: ANN001, ANN202
+    """The hidden layer: each unit's state part at ``hidden[state_at:]`` plus (``code_at`` >= 0) its action's code
+    part at ``hidden[code_at:]``, through the activation, into ``hidden[out_at:]``."""
+    for h in range(hidden_units):
+        z = hidden[state_at + h]
+        if code_at >= 0:
+            z = z + hidden[code_at + h]
+        hidden[out_at + h] = activate(kind, z)
+
+
 def _output(params, o_w2, o_b2, hidden, at, hidden_units, unit):  # noqa: ANN001, ANN202
     """Output ``unit`` from the hidden values at ``hidden[at:]``."""
     acc = 0.0
@@ -108,14 +118,10 @@ def values(params, o_w1, o_b1, o_w2, o_b2, states, n, features, hidden_units, ac
         _state_part(params, o_w1, o_b1, states, r, inputs, features, hidden_units, hidden, 0)
         if head == 0:
             for a in range(actions):
-                for h in range(hidden_units):
-                    z = hidden[h] + hidden[at + a * hidden_units + h]
-                    hidden[hidden_units + h] = activate(kind, z)
+                _activations(kind, hidden, 0, at + a * hidden_units, hidden_units, hidden_units)
                 out[r * actions + a] = _output(params, o_w2, o_b2, hidden, hidden_units, hidden_units, 0)
         else:
-            for h in range(hidden_units):
-                z = hidden[h]
-                hidden[hidden_units + h] = activate(kind, z)
+            _activations(kind, hidden, 0, -1, hidden_units, hidden_units)
             for a in range(actions):
                 out[r * actions + a] = _output(params, o_w2, o_b2, hidden, hidden_units, hidden_units, a)
 
@@ -140,11 +146,7 @@ def step(params, velocity, gradient, anchor, strength, o_w1, o_b1, o_w2, o_b2, s
         action = chosen[r]
         at = r * hidden_units
         _state_part(params, o_w1, o_b1, states, r, inputs, features, hidden_units, hidden, own)
-        for h in range(hidden_units):
-            z = hidden[own + h]
-            if head == 0:
-                z = z + hidden[parts + action * hidden_units + h]
-            hidden[at + h] = activate(kind, z)
+        _activations(kind, hidden, own, parts + action * hidden_units if head == 0 else -1, at, hidden_units)
         unit = 0 if head == 0 else action
         error = targets[r] - _output(params, o_w2, o_b2, hidden, at, hidden_units, unit)
         delta = -error / n
