@@ -93,7 +93,7 @@ class StudyConfig:
     """LUT step-size exponent omega (``brains.lut.TabularSettings.step_exponent``); 0: a constant alpha."""
     discount: float = 0.9
     """Discount gamma per decision (LUT and NN)."""
-    refine_learning_rate: float = 1e-4
+    refine_learning_rate: float = 1e-5
     """NN online step size."""
     replay: int = 2_000
     """NN replay buffer size."""

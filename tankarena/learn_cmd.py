@@ -257,7 +257,7 @@ def train_nn(
     anchor: Annotated[float, typer.Option(
         help="Pull every weight towards its pretrained value online with this strength (L2-SP; 0: none).")] = 0.0,
     refine_learning_rate: Annotated[float, typer.Option(
-        help="Online step size (0: keep the cross-validated one).")] = 0.0001,
+        help="Online step size (0: keep the cross-validated one).")] = 0.00001,
     discount: Discount = 0.9,
     epsilon_start: EpsilonStart = 0.2,
     epsilon_end: EpsilonEnd = 0.05,

@@ -15,8 +15,9 @@ import pytest
 from brains.study import StudyConfig, sample_opponents
 from brains.train import Exploration, TrainSettings, evaluate, train_lut, train_online
 
-CONFIG = StudyConfig(learning_rate=0.1, lut_step_exponent=0.0)
-"""The study's settings when the fingerprints were recorded (the LUT's constant step size of then)."""
+CONFIG = StudyConfig(learning_rate=0.1, lut_step_exponent=0.0, refine_learning_rate=1e-4)
+"""The study's settings when the fingerprints were recorded (the LUT's constant step size and the network's online
+step of then)."""
 
 
 def _digest(*parts: object) -> str:
