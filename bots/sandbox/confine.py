@@ -212,10 +212,12 @@ def confine(read_paths: Iterable[Path], read_dirs_only: Iterable[Path], write_di
     return applied
 
 
-def die_with_parent(signum: int = 15) -> None:
-    """Have the kernel send ``signum`` (SIGTERM) to this process when its parent dies; nothing off Linux.
+def die_with_parent(signum: int = 9) -> None:
+    """Have the kernel send ``signum`` (SIGKILL) to this process when its parent dies; nothing off Linux.
 
-    For worker processes: a pool's parent killed outright leaves no worker running on.
+    For worker processes: a pool's parent killed outright leaves no worker running on. SIGKILL, because it is the
+    one signal a stopped worker (a paused job's) acts on without being continued; a worker keeps nothing that needs
+    cleaning up, since its results are written whole or not at all.
     """
     if LINUX:
         _prctl(_PR_SET_PDEATHSIG, signum)

@@ -2,10 +2,14 @@
 
 from __future__ import annotations
 
+import contextlib
 import json
+import os
+import signal
 import subprocess
 import sys
 import time
+from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
@@ -130,7 +134,8 @@ def test_bad_study_options_are_clear_errors(tmp_path) -> None:
 
 
 @pytest.mark.skipif(not sys.platform.startswith("linux"), reason="the kernel's parent-death signal is Linux's")
-def test_a_killed_study_leaves_no_worker_running(tmp_path) -> None:
+@pytest.mark.parametrize("stopped", [False, True], ids=["running", "stopped"])
+def test_a_killed_study_leaves_no_worker_running(tmp_path, stopped) -> None:
     code = ("from pathlib import Path; import sys\n"
             "from brains.study import StudyConfig, run_study\n"
             "if __name__ == '__main__':\n"
@@ -140,23 +145,40 @@ def test_a_killed_study_leaves_no_worker_running(tmp_path) -> None:
     script = tmp_path / "study.py"
     script.write_text(code)
     parent = subprocess.Popen([sys.executable, str(script), str(tmp_path / "s")], cwd=Path(__file__).parents[2])
-    kill_and_check_workers_end(parent, 3)  # the manager and two workers
+    # stopped: both tables' jobs have begun (so have both workers) when the study is paused and its parent killed
+    training = (lambda: all((tmp_path / "s" / f"lut-{seed}.csv").is_file() for seed in (1, 2))) if stopped else None
+    kill_and_check_workers_end(parent, 3, training)  # the manager and two workers
 
 
-def kill_and_check_workers_end(parent: subprocess.Popen, workers: int) -> None:
-    """Wait for ``parent`` to start ``workers`` child processes, SIGKILL it, and check that they all end."""
+def kill_and_check_workers_end(parent: subprocess.Popen, workers: int,
+                               stop_when: Callable[[], bool] | None = None) -> None:
+    """Wait for ``parent`` to start ``workers`` child processes, SIGKILL it, and check that they all end; with
+    ``stop_when``, once it is true the workers are stopped (SIGSTOP, as a paused job's are) before their parent is
+    killed."""
     children: set[int] = set()
     deadline = time.monotonic() + 60
-    while len(children) < workers and time.monotonic() < deadline:
+    while (len(children) < workers or (stop_when is not None and not stop_when())) and time.monotonic() < deadline:
         time.sleep(0.2)
         children = set(_children(parent.pid))
     assert len(children) >= workers, "no workers started"
+    assert stop_when is None or stop_when(), "the workers did not get to work"
+    if stop_when is not None:
+        # Python's resource tracker is left running: it is no worker, and ends when its pipe closes (once continued)
+        children = {pid for pid in children if b"resource_tracker" not in Path(f"/proc/{pid}/cmdline").read_bytes()}
+        for pid in children:
+            os.kill(pid, signal.SIGSTOP)
     parent.kill()  # SIGKILL: nothing of the parent's runs to clean up
     parent.wait()
     deadline = time.monotonic() + 20
-    while any(Path(f"/proc/{pid}").exists() and _state(pid) != "Z" for pid in children):
-        assert time.monotonic() < deadline, f"workers still running after their parent was killed: {children}"
-        time.sleep(0.2)
+    try:
+        while running := [pid for pid in children if _state(pid) not in {"Z", "X", "gone"}]:
+            assert time.monotonic() < deadline, f"workers still running after their parent was killed: {running}"
+            time.sleep(0.2)
+    finally:  # a failed check leaves no worker behind
+        for pid in children:
+            if _state(pid) not in {"Z", "X", "gone"}:
+                with contextlib.suppress(OSError):
+                    os.kill(pid, signal.SIGKILL)
 
 
 def _children(pid: int) -> list[int]:

@@ -10,23 +10,20 @@ which is recorded as failed with the reason, and a new worker takes its place.
 from __future__ import annotations
 
 import contextlib
-import ctypes
 import multiprocessing
 import resource
 import signal
-import sys
 import time
 from collections import deque
 from collections.abc import Generator, Sequence
 from multiprocessing.connection import Connection, wait
 from multiprocessing.process import BaseProcess
 
+from bots.sandbox.confine import die_with_parent
 from tournaments.config import TournamentConfig
 from tournaments.match import BotCache, failed_record, play_match
 from tournaments.record import MatchRecord
 from tournaments.schedule import Match
-
-_PR_SET_PDEATHSIG = 1
 
 
 class ProcessBackend:
@@ -140,7 +137,7 @@ class _Worker:
 def _worker_main(conn: Connection, config_data: dict, memory_limit_mb: int | None, sandbox: bool) -> None:
     """A worker's loop: receive a match, play it in the main thread, send back its record; None ends it."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the parent's to handle
-    _die_with_parent()
+    die_with_parent()  # the tournament process dies, even by SIGKILL: so does this worker
     if memory_limit_mb is not None:
         _, hard = resource.getrlimit(resource.RLIMIT_AS)
         limit = memory_limit_mb * 1024 * 1024
@@ -160,13 +157,6 @@ def _worker_main(conn: Connection, config_data: dict, memory_limit_mb: int | Non
             conn.send(record)
         except (BrokenPipeError, OSError):
             return
-
-
-def _die_with_parent() -> None:
-    """Have the kernel kill this worker if the tournament process dies (even by SIGKILL)."""
-    if sys.platform.startswith("linux"):
-        with contextlib.suppress(OSError, AttributeError):
-            ctypes.CDLL(None, use_errno=True).prctl(_PR_SET_PDEATHSIG, signal.SIGKILL)
 
 
 def _death_reason(exitcode: int | None, memory_limit_mb: int | None) -> str:
