@@ -25,6 +25,7 @@ import errno
 import os
 import platform
 import resource
+import signal
 import struct
 import sys
 from collections.abc import Iterable
@@ -212,7 +213,7 @@ def confine(read_paths: Iterable[Path], read_dirs_only: Iterable[Path], write_di
     return applied
 
 
-def die_with_parent(signum: int = 9) -> None:
+def die_with_parent(signum: int = signal.SIGKILL) -> None:
     """Have the kernel send ``signum`` (SIGKILL) to this process when its parent dies; nothing off Linux.
 
     For worker processes: a pool's parent killed outright leaves no worker running on. SIGKILL, because it is the

@@ -171,12 +171,12 @@ def kill_and_check_workers_end(parent: subprocess.Popen, workers: int,
     parent.wait()
     deadline = time.monotonic() + 20
     try:
-        while running := [pid for pid in children if _state(pid) not in {"Z", "X", "gone"}]:
+        while running := [pid for pid in children if _alive(pid)]:
             assert time.monotonic() < deadline, f"workers still running after their parent was killed: {running}"
             time.sleep(0.2)
     finally:  # a failed check leaves no worker behind
         for pid in children:
-            if _state(pid) not in {"Z", "X", "gone"}:
+            if _alive(pid):
                 with contextlib.suppress(OSError):
                     os.kill(pid, signal.SIGKILL)
 
@@ -187,6 +187,11 @@ def _children(pid: int) -> list[int]:
         text = (task / "children").read_text() if (task / "children").exists() else ""
         found += [int(p) for p in text.split()]
     return found
+
+
+def _alive(pid: int) -> bool:
+    """True while ``pid`` runs or is stopped: not ended (a zombie, dead or gone)."""
+    return _state(pid) not in {"Z", "X", "gone"}
 
 
 def _state(pid: int) -> str:
