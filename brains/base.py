@@ -52,9 +52,13 @@ class StateLayout:
     """The features in the order of the raw state vector."""
     _bins: tuple[tuple[float, int, float], ...] = field(init=False, repr=False, compare=False)
     """(low, levels, high - low) per feature, for :meth:`index` (several times per decision)."""
+    _recent: list[tuple] = field(init=False, repr=False, compare=False)
+    """The last two states :meth:`index` placed and their rows, ``[(values, row, values, row)]``: a decision
+    asks for the row of the same state up to four times (act, learn twice, the pilot's visit count)."""
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "_bins", tuple((f.low, f.levels, f.high - f.low) for f in self.features))
+        object.__setattr__(self, "_recent", [((), -1, (), -1)])
 
     @property
     def shape(self) -> tuple[int, ...]:
@@ -73,11 +77,17 @@ class StateLayout:
 
     def index(self, state: np.ndarray) -> int:
         """The flat table row of one raw state (C order over :attr:`shape`)."""
-        values = state.tolist() if isinstance(state, np.ndarray) else state  # Python floats: faster arithmetic
+        values = state.tolist() if isinstance(state, np.ndarray) else list(state)  # Python floats: faster arithmetic
+        recent = self._recent[0]  # one read, one write: threads sharing a layout see whole entries
+        if values == recent[0]:
+            return recent[1]
+        if values == recent[2]:
+            return recent[3]
         row = 0
         for (low, levels, span), value in zip(self._bins, values, strict=True):
             level = int((value - low) * levels / span)
             row = row * levels + (0 if level < 0 else levels - 1 if level >= levels else level)
+        self._recent[0] = (values, row, recent[0], recent[1])
         return row
 
     def scaled(self, states: np.ndarray) -> np.ndarray:

@@ -109,7 +109,8 @@ class LookupTableBrain:
             return int(self.rng.integers(self.n_actions))
         top = max(values)
         best = [action for action, value in enumerate(values) if value == top]
-        return best[0] if len(best) == 1 else int(self.rng.choice(best))
+        # best[integers(len)] is what rng.choice(best) draws (numpy's own definition), without its overhead
+        return best[0] if len(best) == 1 else best[int(self.rng.integers(0, len(best)))]
 
     def learn(self, transition: Transition) -> float:
         """One Q-learning or SARSA update; returns the TD error before the update."""
