@@ -23,6 +23,20 @@ def test_study_layout_matches_the_environments_quantisation() -> None:
     assert [STUDY_LAYOUT.index(c) for c in centres] == list(range(768))
 
 
+
+def test_a_state_changed_in_place_gets_its_new_row() -> None:
+    # index() remembers the rows of the last states it placed; a caller's array or list edited in place must
+    # not be served the old row
+    layout = StateLayout((Feature("a", 0.0, 1.0, 4), Feature("b", 0.0, 1.0, 4)))
+    state = np.array([0.1, 0.1])
+    as_list = [0.1, 0.9]
+    assert layout.index(state) == 0 and layout.index(as_list) == 3
+    state[0], as_list[1] = 0.9, 0.1
+    assert layout.index(state) == 12 and layout.index(as_list) == 0
+    assert layout.index((0.9, 0.1)) == 12 and layout.index([0.1, 0.1]) == 0
+    with pytest.raises(ValueError):
+        layout.index([0.9])
+
 def test_q_learning_and_sarsa_updates() -> None:
     s, s2 = np.array([0.1, 0.1, 100.0, 0.1]), np.array([0.9, 0.9, 900.0, 6.0])
     for algorithm, expected_target in (("q-learning", 1.0 + 0.5 * 4.0), ("sarsa", 1.0 + 0.5 * 2.0)):
