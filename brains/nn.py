@@ -351,6 +351,21 @@ class NumpyTwin:
         self.parameters -= learning_rate * self.velocity
         return float(error[-1])
 
+    def best(self, states: np.ndarray) -> int:
+        """The greedy action of one encoded state ``(1, features)``."""
+        return int(self.values(states)[0].argmax())
+
+    def learn(self, states: np.ndarray, next_states: np.ndarray, actions: np.ndarray, rewards: np.ndarray,
+              dones: np.ndarray, slots: np.ndarray, target: bool, discount: float, learning_rate: float,
+              momentum: float, anchor: float = 0.0) -> float:
+        """A Q-learning :meth:`step` on the transitions at ``slots`` of the float32 arrays (a replay buffer's),
+        bootstrapping from the target network (``target``) or the network; the last one's error."""
+        states, next_states, actions = states[slots], next_states[slots], actions[slots]
+        rewards, dones = rewards[slots], dones[slots]
+        next_values = self.values(next_states, target=target).max(axis=1)
+        targets = rewards + np.float32(discount) * (1.0 - dones) * next_values
+        return self.step(states, actions, targets.astype(np.float32), learning_rate, momentum, anchor)
+
 
 class KernelTwin(NumpyTwin):
     """The twin of a one-hidden-layer network that plays and learns through :mod:`brains.qkernel`'s loops
@@ -386,11 +401,30 @@ class KernelTwin(NumpyTwin):
         self.parameters = flat
         self.weights, self.biases = self._views(flat)
         self._velocity = array("f", bytes(4 * flat.size))
+        self._velocity_view = np.frombuffer(self._velocity, dtype=np.float32)
         self._gradient = array("d", bytes(8 * flat.size))
         self._first = True
         self.hidden_units = self.weights[0].shape[0]
         self.features = self.weights[0].shape[1] - (0 if self.codes is None else self.codes.shape[1])
+        self._head = 0 if self.codes is not None else 1
+        self._batch = -1  # no batch scratch yet (:meth:`_scratch`)
+        self._one = array("d", bytes(8 * self.n_actions))
+        """One state's action values: :meth:`best`'s scratch."""
+        self._hidden = array("d", bytes(8 * (2 + self.n_actions) * self.hidden_units))
+        """:meth:`values`' scratch."""
+        self._rounded = array("f", bytes(4))
         self.sync_target()
+
+    def _scratch(self, n: int) -> None:
+        """The scratch of a batch of ``n`` (kept from the last batch of that size: a replay batch is always full)."""
+        if n == self._batch:
+            return
+        self._batch = n
+        f, h = self.features, self.hidden_units
+        self._rows_scratch, self._next_scratch = array("d", bytes(8 * n * f)), array("d", bytes(8 * n * f))
+        self._chosen, self._goals = array("l", bytes(8 * n)), array("d", bytes(8 * n))
+        self._out = array("d", bytes(8 * n * self.n_actions))
+        self._batch_hidden = array("d", bytes(8 * (n + self.n_actions + 2) * h))
 
     def sync_target(self) -> None:
         if getattr(self, "_params", None) is None:  # NumpyTwin.pull's own call, before the buffers exist
@@ -418,12 +452,18 @@ class KernelTwin(NumpyTwin):
         params = self._target if target else self._params
         actions = self.n_actions
         out = np.empty(n * actions, dtype=np.float64)
-        hidden = array("d", bytes(8 * (2 + actions) * self.hidden_units))
+        hidden = self._hidden
         o = self._offsets
         self._kernel.values(params, o[0], o[1], o[2], o[3], rows, n, self.features, self.hidden_units, actions,
-                            self._codes, self.code_width, 0 if self.codes is not None else 1, self.kind, hidden,
-                            out)
+                            self._codes, self.code_width, self._head, self.kind, hidden, out)
         return out.reshape(n, actions)
+
+    def best(self, states: np.ndarray) -> int:
+        rows, _ = self._rows(states)
+        o = self._offsets
+        return self._kernel.best(self._params, o[0], o[1], o[2], o[3], rows, self.features, self.hidden_units,
+                                 self.n_actions, self._codes, self.code_width, self._head, self.kind, self._hidden,
+                                 self._one)
 
     def step(self, states: np.ndarray, actions: np.ndarray, targets: np.ndarray, learning_rate: float,
              momentum: float, anchor: float = 0.0) -> float:
@@ -432,17 +472,42 @@ class KernelTwin(NumpyTwin):
         goals = np.ascontiguousarray(targets, dtype=np.float64)
         if self._pure:
             chosen, goals = chosen.tolist(), goals.tolist()
-        strength = float(anchor) if anchor and self.anchor is not None else 0.0
+        strength = self._strength(anchor)
+        self._scratch(n)
         o = self._offsets
         error = self._kernel.step(self._params, self._velocity, self._gradient,
                                   self._anchor if strength else self._params, strength, o[0], o[1], o[2], o[3],
                                   len(self._params), rows, chosen, goals, n, self.features, self.hidden_units,
-                                  self.n_actions, self._codes, self.code_width, 0 if self.codes is not None else 1,
-                                  self.kind, float(learning_rate), float(momentum), self._first,
-                                  array("d", bytes(8 * (n + self.n_actions + 1) * self.hidden_units)))
+                                  self.n_actions, self._codes, self.code_width, self._head, self.kind,
+                                  float(learning_rate), float(momentum), self._first, self._batch_hidden)
         self._first = False
-        self.velocity = np.frombuffer(self._velocity, dtype=np.float32)
+        self.velocity = self._velocity_view
         return error
+
+    def learn(self, states: np.ndarray, next_states: np.ndarray, actions: np.ndarray, rewards: np.ndarray,
+              dones: np.ndarray, slots: np.ndarray, target: bool, discount: float, learning_rate: float,
+              momentum: float, anchor: float = 0.0) -> float:
+        # one kernel call reads the batch from the buffers, bootstraps the targets and steps (memoryviews: Python
+        # floats in the pure-Python build, C buffers in the compiled one)
+        n = len(slots)
+        strength = self._strength(anchor)
+        self._scratch(n)
+        o = self._offsets
+        error = self._kernel.learn(
+            self._params, self._target if target else self._params, self._velocity, self._gradient,
+            self._anchor if strength else self._params, strength, o[0], o[1], o[2], o[3], len(self._params),
+            memoryview(states.reshape(-1)), memoryview(next_states.reshape(-1)), memoryview(actions),
+            memoryview(rewards), memoryview(dones), memoryview(slots), n, self.features, self.hidden_units,
+            self.n_actions, self._codes, self.code_width, self._head, self.kind, float(np.float32(discount)),
+            float(learning_rate), float(momentum), self._first, self._rows_scratch, self._next_scratch,
+            self._chosen, self._goals, self._rounded, self._out, self._batch_hidden)
+        self._first = False
+        self.velocity = self._velocity_view
+        return error
+
+    def _strength(self, anchor: float) -> float:
+        """The anchor's pull for this step: 0 until an anchor is set."""
+        return float(anchor) if anchor and self.anchor is not None else 0.0
 
 
 class QNetworkBrain:
@@ -517,7 +582,7 @@ class QNetworkBrain:
         if explore and self.rng.random() < self.epsilon:
             return int(self.rng.integers(self.n_actions))
         if self.twin is not None:  # q_values without its float64 copy: the same argmax
-            return int(self.twin.values(self.encode(state))[0].argmax())
+            return self.twin.best(self.encode(state))
         return int(np.argmax(self.q_values(state)))
 
     def learn(self, transition: Transition) -> float:
@@ -525,25 +590,24 @@ class QNetworkBrain:
         s = self.settings
         state, next_state = self.encode(transition.state)[0], self.encode(transition.next_state)[0]
         if self.replay is not None:
-            newest = self.replay.add(state, transition.action, transition.reward, next_state, transition.done)
-            slots = self.replay.sample(self.rng, s.batch_size, newest)
-            states, next_states = self.replay.states[slots], self.replay.next_states[slots]
-            actions, rewards = self.replay.actions[slots], self.replay.rewards[slots]
-            dones = self.replay.dones[slots]
+            replay = self.replay
+            newest = replay.add(state, transition.action, transition.reward, next_state, transition.done)
+            slots = replay.sample(self.rng, s.batch_size, newest)
+            buffers = replay.states, replay.next_states, replay.actions, replay.rewards, replay.dones
         else:
-            states, next_states = state[None], next_state[None]
-            actions = np.array([transition.action])
-            rewards = np.array([transition.reward], dtype=np.float32)
-            dones = np.array([float(transition.done)], dtype=np.float32)
+            slots = np.zeros(1, dtype=np.int64)
+            buffers = (state[None], next_state[None], np.array([transition.action], dtype=np.int64),
+                       np.array([transition.reward], dtype=np.float32),
+                       np.array([float(transition.done)], dtype=np.float32))
         twin = self.twin
         if twin is not None:
-            next_values = twin.values(next_states, target=self.target is not None).max(axis=1)
-            targets = rewards + np.float32(s.discount) * (1.0 - dones) * next_values
-            error = twin.step(states, actions, targets.astype(np.float32), s.learning_rate, s.momentum, s.anchor)
+            error = twin.learn(*buffers, slots, self.target is not None, s.discount, s.learning_rate, s.momentum,
+                               s.anchor)
             self.updates += 1
             if self.target is not None and self.updates % s.target_sync == 0:
                 twin.sync_target()
             return error
+        states, next_states, actions, rewards, dones = (b[slots] for b in buffers)
         bootstrap = self.target if self.target is not None else self.net
         with torch.no_grad():
             next_values = bootstrap(torch.from_numpy(next_states)).max(dim=1).values

@@ -179,3 +179,60 @@ def step(params, velocity, gradient, anchor, strength, o_w1, o_b1, o_w2, o_b2, s
         v = velocity[p]
         params[p] = w - learning_rate * v
     return error
+
+
+def best(params, o_w1, o_b1, o_w2, o_b2, states, features, hidden_units, actions, codes, code_width, head, kind,
+         hidden, out):  # noqa: ANN001, ANN201
+    """The greedy action of one state: :func:`values` into ``out`` (``actions`` doubles), then numpy's argmax (the
+    first maximum, or the first NaN)."""
+    values(params, o_w1, o_b1, o_w2, o_b2, states, 1, features, hidden_units, actions, codes, code_width, head, kind,
+           hidden, out)
+    chosen = 0
+    for a in range(1, actions):
+        top = out[chosen]
+        if top != top:
+            break
+        v = out[a]
+        if v > top or v != v:
+            chosen = a
+    return chosen
+
+
+def learn(params, bootstrap, velocity, gradient, anchor, strength, o_w1, o_b1, o_w2, o_b2, size, states,
+          next_states, actions, rewards, dones, slots, n, features, hidden_units, n_actions, codes, code_width, head,
+          kind, discount, learning_rate, momentum, first, rows, next_rows, chosen, goals, rounded, out, hidden
+          ):  # noqa: ANN001, ANN201
+    """A Q-learning :func:`step` on the transitions at ``slots`` of float32 buffers (``states`` and ``next_states``
+    ``features`` wide, ``actions``, ``rewards``, ``dones``): each target is reward + discount (1 - done) max Q of the
+    next state by ``bootstrap`` (the target network's or the network's weights), in numpy's precisions (float32,
+    except the double sum, rounded to float32 through ``rounded``); ``discount`` is already float32. ``rows`` and
+    ``next_rows`` (``n x features``), ``chosen`` and ``goals`` (``n``), ``out`` (``n x n_actions``) and ``hidden``
+    (``(n + n_actions + 2) x hidden_units``) are scratch. Returns the last transition's error."""
+    for i in range(n):
+        s = slots[i]
+        for f in range(features):
+            x = states[s * features + f]
+            rows[i * features + f] = x
+            x = next_states[s * features + f]
+            next_rows[i * features + f] = x
+        chosen[i] = actions[s]
+    values(bootstrap, o_w1, o_b1, o_w2, o_b2, next_rows, n, features, hidden_units, n_actions, codes, code_width,
+           head, kind, hidden, out)
+    for i in range(n):
+        s = slots[i]
+        top = out[i * n_actions]
+        for a in range(1, n_actions):
+            v = out[i * n_actions + a]
+            if v > top or v != v:  # numpy's max: a NaN wins
+                top = v
+        d = dones[s]
+        rounded[0] = 1.0 - d
+        live = rounded[0]
+        rounded[0] = discount * live
+        gamma = rounded[0]
+        r = rewards[s]
+        rounded[0] = r + gamma * top
+        goals[i] = rounded[0]
+    return step(params, velocity, gradient, anchor, strength, o_w1, o_b1, o_w2, o_b2, size, rows, chosen, goals, n,
+                features, hidden_units, n_actions, codes, code_width, head, kind, learning_rate, momentum, first,
+                hidden)
