@@ -425,6 +425,7 @@ class KernelTwin(NumpyTwin):
         self._chosen, self._goals = array("l", bytes(8 * n)), array("d", bytes(8 * n))
         self._out = array("d", bytes(8 * n * self.n_actions))
         self._batch_hidden = array("d", bytes(8 * (n + self.n_actions + 2) * h))
+        self._tops, self._misses = array("d", bytes(8 * n)), array("l", bytes(8 * n))
 
     def sync_target(self) -> None:
         if getattr(self, "_params", None) is None:  # NumpyTwin.pull's own call, before the buffers exist
@@ -432,6 +433,10 @@ class KernelTwin(NumpyTwin):
             return
         self._target = array("f", self._params)
         self.target = self._views(np.frombuffer(self._target, dtype=np.float32))
+        self._cached = array("B")
+        """Per replay slot, whether :attr:`_cache_tops` holds the target's max Q of the next state in
+        :attr:`_cache_rows` (:meth:`learn`); emptied here, as the target changes."""
+        self._cache_rows = self._cache_tops = None
 
     def _views(self, flat: np.ndarray) -> tuple[list[np.ndarray], list[np.ndarray]]:
         """Every weight and bias as a view into ``flat``, a buffer laid out as :attr:`parameters`."""
@@ -465,25 +470,6 @@ class KernelTwin(NumpyTwin):
                                  self.n_actions, self._codes, self.code_width, self._head, self.kind, self._hidden,
                                  self._one)
 
-    def step(self, states: np.ndarray, actions: np.ndarray, targets: np.ndarray, learning_rate: float,
-             momentum: float, anchor: float = 0.0) -> float:
-        rows, n = self._rows(states)
-        chosen = np.ascontiguousarray(actions, dtype=np.int64)
-        goals = np.ascontiguousarray(targets, dtype=np.float64)
-        if self._pure:
-            chosen, goals = chosen.tolist(), goals.tolist()
-        strength = self._strength(anchor)
-        self._scratch(n)
-        o = self._offsets
-        error = self._kernel.step(self._params, self._velocity, self._gradient,
-                                  self._anchor if strength else self._params, strength, o[0], o[1], o[2], o[3],
-                                  len(self._params), rows, chosen, goals, n, self.features, self.hidden_units,
-                                  self.n_actions, self._codes, self.code_width, self._head, self.kind,
-                                  float(learning_rate), float(momentum), self._first, self._batch_hidden)
-        self._first = False
-        self.velocity = self._velocity_view
-        return error
-
     def learn(self, states: np.ndarray, next_states: np.ndarray, actions: np.ndarray, rewards: np.ndarray,
               dones: np.ndarray, slots: np.ndarray, target: bool, discount: float, learning_rate: float,
               momentum: float, anchor: float = 0.0) -> float:
@@ -492,6 +478,10 @@ class KernelTwin(NumpyTwin):
         n = len(slots)
         strength = self._strength(anchor)
         self._scratch(n)
+        if target and len(self._cached) != len(actions):
+            self._cached = array("B", bytes(len(actions)))
+            self._cache_rows = array("f", bytes(4 * len(actions) * self.features))
+            self._cache_tops = array("d", bytes(8 * len(actions)))
         o = self._offsets
         error = self._kernel.learn(
             self._params, self._target if target else self._params, self._velocity, self._gradient,
@@ -500,7 +490,8 @@ class KernelTwin(NumpyTwin):
             memoryview(rewards), memoryview(dones), memoryview(slots), n, self.features, self.hidden_units,
             self.n_actions, self._codes, self.code_width, self._head, self.kind, float(np.float32(discount)),
             float(learning_rate), float(momentum), self._first, self._rows_scratch, self._next_scratch,
-            self._chosen, self._goals, self._rounded, self._out, self._batch_hidden)
+            self._chosen, self._goals, self._rounded, self._out, self._batch_hidden, self._tops, self._misses,
+            self._cached if target else None, self._cache_rows, self._cache_tops)
         self._first = False
         self.velocity = self._velocity_view
         return error

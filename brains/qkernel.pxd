@@ -42,12 +42,13 @@ cpdef int best(float[::1] params, int o_w1, int o_b1, int o_w2, int o_b2, double
                int hidden_units, int actions, double[::1] codes, int code_width, int head, int kind,
                double[::1] hidden, double[::1] out)
 
-@cython.locals(i=int, f=int, a=int, s=long, x=cython.double, top=cython.double, v=cython.double, d=cython.double,
-               live=cython.double, gamma=cython.double, r=cython.double)
+@cython.locals(i=int, j=int, m=int, f=int, a=int, s=long, hit=bint, x=cython.double, top=cython.double,
+               v=cython.double, d=cython.double, live=cython.double, gamma=cython.double, r=cython.double)
 cpdef double learn(float[::1] params, float[::1] bootstrap, float[::1] velocity, double[::1] gradient,
                    float[::1] anchor, double strength, int o_w1, int o_b1, int o_w2, int o_b2, int size,
                    float[::1] states, float[::1] next_states, long[::1] actions, float[::1] rewards, float[::1] dones,
                    long[::1] slots, int n, int features, int hidden_units, int n_actions, double[::1] codes,
                    int code_width, int head, int kind, double discount, double learning_rate, double momentum,
                    bint first, double[::1] rows, double[::1] next_rows, long[::1] chosen, double[::1] goals,
-                   float[::1] rounded, double[::1] out, double[::1] hidden)
+                   float[::1] rounded, double[::1] out, double[::1] hidden, double[::1] tops, long[::1] misses,
+                   unsigned char[::1] cached, float[::1] cache_rows, double[::1] cache_tops)

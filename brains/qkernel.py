@@ -200,37 +200,65 @@ def best(params, o_w1, o_b1, o_w2, o_b2, states, features, hidden_units, actions
 
 def learn(params, bootstrap, velocity, gradient, anchor, strength, o_w1, o_b1, o_w2, o_b2, size, states,
           next_states, actions, rewards, dones, slots, n, features, hidden_units, n_actions, codes, code_width, head,
-          kind, discount, learning_rate, momentum, first, rows, next_rows, chosen, goals, rounded, out, hidden
-          ):  # noqa: ANN001, ANN201
+          kind, discount, learning_rate, momentum, first, rows, next_rows, chosen, goals, rounded, out, hidden, tops,
+          misses, cached, cache_rows, cache_tops):  # noqa: ANN001, ANN201
     """A Q-learning :func:`step` on the transitions at ``slots`` of float32 buffers (``states`` and ``next_states``
     ``features`` wide, ``actions``, ``rewards``, ``dones``): each target is reward + discount (1 - done) max Q of the
     next state by ``bootstrap`` (the target network's or the network's weights), in numpy's precisions (float32,
-    except the double sum, rounded to float32 through ``rounded``); ``discount`` is already float32. ``rows`` and
-    ``next_rows`` (``n x features``), ``chosen`` and ``goals`` (``n``), ``out`` (``n x n_actions``) and ``hidden``
-    (``(n + n_actions + 2) x hidden_units``) are scratch. Returns the last transition's error."""
+    except the double sum, rounded to float32 through ``rounded``); ``discount`` is already float32.
+
+    With ``cached`` (a flag per slot, its length the buffers'; None: no cache) the max Q of a slot's next state is
+    kept in ``cache_tops`` with that state in ``cache_rows``, and reused while the slot holds the same state: the
+    caller clears the flags whenever ``bootstrap`` changes (the target network's weights at a sync). ``rows`` and
+    ``next_rows`` (``n x features``), ``chosen``, ``goals``, ``tops`` and ``misses`` (``n``), ``out``
+    (``n x n_actions``) and ``hidden`` (``(n + n_actions + 2) x hidden_units``) are scratch. Returns the last
+    transition's error."""
+    m = 0
     for i in range(n):
         s = slots[i]
         for f in range(features):
             x = states[s * features + f]
             rows[i * features + f] = x
-            x = next_states[s * features + f]
-            next_rows[i * features + f] = x
         chosen[i] = actions[s]
-    values(bootstrap, o_w1, o_b1, o_w2, o_b2, next_rows, n, features, hidden_units, n_actions, codes, code_width,
+        hit = cached is not None and cached[s] != 0
+        if hit:
+            for f in range(features):  # float equality: -0.0 and 0.0 give the same sums, NaN never hits
+                if cache_rows[s * features + f] != next_states[s * features + f]:
+                    hit = False
+                    break
+        if hit:
+            tops[i] = cache_tops[s]
+        else:
+            for f in range(features):
+                x = next_states[s * features + f]
+                next_rows[m * features + f] = x
+            misses[m] = i
+            m += 1
+    values(bootstrap, o_w1, o_b1, o_w2, o_b2, next_rows, m, features, hidden_units, n_actions, codes, code_width,
            head, kind, hidden, out)
-    for i in range(n):
-        s = slots[i]
-        top = out[i * n_actions]
+    for j in range(m):
+        top = out[j * n_actions]
         for a in range(1, n_actions):
-            v = out[i * n_actions + a]
+            v = out[j * n_actions + a]
             if v > top or v != v:  # numpy's max: a NaN wins
                 top = v
+        i = misses[j]
+        tops[i] = top
+        if cached is not None:
+            s = slots[i]
+            cache_tops[s] = top
+            for f in range(features):
+                cache_rows[s * features + f] = next_states[s * features + f]
+            cached[s] = 1
+    for i in range(n):
+        s = slots[i]
         d = dones[s]
         rounded[0] = 1.0 - d
         live = rounded[0]
         rounded[0] = discount * live
         gamma = rounded[0]
         r = rewards[s]
+        top = tops[i]
         rounded[0] = r + gamma * top
         goals[i] = rounded[0]
     return step(params, velocity, gradient, anchor, strength, o_w1, o_b1, o_w2, o_b2, size, rows, chosen, goals, n,
