@@ -1,4 +1,5 @@
-"""The Q-network's online arithmetic, one hidden layer: Q-values and one SGD step, in plain loops.
+"""The Q-network's online arithmetic, one hidden layer: Q-values, the greedy action and a replay update (targets
+and one SGD step), in plain loops.
 
 Online refinement asks a 19-unit network for a few dozen tiny batches a round; numpy's fixed cost per call was
 about half of a training turn. These loops do the same work element by element: compiled (``setup.py``, with
