@@ -48,15 +48,15 @@ cdef class Battle:
     cdef public double inactivity_energy
     cdef public bint round_over
     cdef public object _dead_this_turn, _observers, _turn_time_limit
-    cdef public list _uniforms
+    cdef double[::1] _uniforms
     cdef public Watchdog _watchdog
-    cdef public bint _halting, _painting, _sentries
+    cdef public bint _halting, _painting, _sentries, _hide_names
     cdef public int _uniform_pos, _bullet_ids, _num_rounds
     cdef public double _width, _height, _gun_cooling_rate
     cdef public ArenaSpace space
 
     cdef double _uniform(self) except? -1
-    @cython.locals(out=list, n=Py_ssize_t, i=Py_ssize_t, j=Py_ssize_t, pos=Py_ssize_t, uniforms=list, u=double)
+    @cython.locals(out=list, n=Py_ssize_t, i=Py_ssize_t, j=Py_ssize_t, pos=Py_ssize_t, uniforms=double[::1], u=double)
     cdef list _shuffled(self, list items)
     cdef _place(self, _RobotPeer robot)
     cdef bint _valid_spot(self, _RobotPeer robot) except -1

@@ -397,13 +397,16 @@ class Battle:
         self.handler_exceptions: dict[str, int] = {}
         self._dead_this_turn: list[_RobotPeer] = []
         self._halting = False
-        self._uniforms: list[float] = []
+        self._uniforms = memoryview(np.empty(0))
+        """The block of uniform draws being used up: a memoryview, whose items are floats (a typed C buffer in the
+        compiled build: no float object per draw)."""
         self._uniform_pos = 0
         self._watchdog = Watchdog(settings.hang_timeout, settings.hang_backstop)
         self._observers: list[Callable[[TurnSnapshot], None]] = []
         self._bullet_ids = 0
         self._painting = False
         self._sentries = any(r.sentry for r in self.robots)
+        self._hide_names = settings.hide_enemy_names
 
     # --- public API ---------------------------------------------------------------------------------------------
     def set_painting(self, enabled: bool = True) -> None:
@@ -627,7 +630,7 @@ class Battle:
     def _uniform(self) -> float:
         """The next uniform [0, 1) draw of the battle's generator (drawn in blocks for speed)."""
         if self._uniform_pos >= len(self._uniforms):
-            self._uniforms = self.rng.random(1024).tolist()
+            self._uniforms = memoryview(self.rng.random(1024))
             self._uniform_pos = 0
         value = self._uniforms[self._uniform_pos]
         self._uniform_pos += 1
@@ -640,7 +643,7 @@ class Battle:
         if n < 2:
             return out
         if self._uniform_pos + n > len(self._uniforms):
-            self._uniforms = self.rng.random(max(1024, n)).tolist()  # more than 1,024 bullets can be in flight
+            self._uniforms = memoryview(self.rng.random(max(1024, n)))  # more than 1,024 bullets can be in flight
             self._uniform_pos = 0
         uniforms, pos = self._uniforms, self._uniform_pos
         for i in range(n - 1, 0, -1):
@@ -810,14 +813,16 @@ class Battle:
 
     def _check_bullet_hits_robot(self, bullet: _BulletPeer) -> None:
         x0, y0, x1, y1 = bullet.last_x, bullet.last_y, bullet.x, bullet.y  # this turn's flight
-        hit = [r for r in self.robots
-               if r.alive and r is not bullet.owner
-               and geometry.segment_box_bounds_overlap(x0, y0, x1, y1, r.box_x, r.box_y)
-               and self.space.segment_hits_tank(r.index, x0, y0, x1, y1)]
+        owner = bullet.owner
+        hit = []
+        r: _RobotPeer
+        for r in self.robots:  # a loop, not a comprehension: ``r`` is typed (C field reads) only here
+            if (r.alive and r is not owner and geometry.segment_box_bounds_overlap(x0, y0, x1, y1, r.box_x, r.box_y)
+                    and self.space.segment_hits_tank(r.index, x0, y0, x1, y1, r.box_x, r.box_y)):
+                hit.append(r)
         if not hit:
             return
-        victim = hit[0] if len(hit) == 1 else self._shuffled(hit)[0]
-        owner = bullet.owner
+        victim: _RobotPeer = hit[0] if len(hit) == 1 else self._shuffled(hit)[0]
         bullet.hit("hit_victim")
         bullet.victim = victim
         damage = rules.bullet_damage(bullet.power)
@@ -909,7 +914,7 @@ class Battle:
         remaining = commands.body_turn_remaining
         if remaining == 0:
             return
-        step = rules.turn_step_float(remaining, min(commands.max_turn_rate, rules.turn_rate(robot.velocity)))
+        step = rules.turn_step_float(remaining, min(commands.max_turn_rate, rules.turn_rate_float(robot.velocity)))
         robot.heading += step
         robot.gun_heading += step
         robot.radar_heading += step
@@ -1410,7 +1415,7 @@ class Battle:
         return [r.stats for r in self.robots if r.team == robot.team]
 
     def _name_for(self, viewer: _RobotPeer, other: _RobotPeer) -> str:
-        if self.settings.hide_enemy_names and (viewer.team is None or viewer.team != other.team):
+        if self._hide_names and (viewer.team is None or viewer.team != other.team):
             return f"#{other.index + 1}"
         return other.name
 

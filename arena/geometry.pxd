@@ -8,7 +8,7 @@ from libc cimport math
 
 from arena cimport rules
 
-cdef double _HALF_DIAGONAL, _SIZE, _HALF, _TWO_PI
+cdef double _HALF_DIAGONAL, _SIZE, _HALF, _TWO_PI, _EXACT_BAND
 
 cdef class ArenaSpace:
     cdef public double width, height
@@ -16,6 +16,9 @@ cdef class ArenaSpace:
     cdef public dict _pending
 
     cpdef move_tank(self, Py_ssize_t index, double x, double y)
+    @cython.locals(half=double, band=double)
+    cpdef bint segment_hits_tank(self, Py_ssize_t index, double x0, double y0, double x1, double y1, double cx,
+                                 double cy) except -1
 
 cpdef bint boxes_overlap(double x0, double y0, double x1, double y1)
 cpdef bint segment_box_bounds_overlap(double x0, double y0, double x1, double y1, double cx, double cy)

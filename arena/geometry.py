@@ -19,6 +19,9 @@ _HALF_DIAGONAL = rules.ROBOT_HALF_SIZE * math.sqrt(2.0)
 _SIZE = rules.ROBOT_SIZE
 _HALF = rules.ROBOT_HALF_SIZE
 _TWO_PI = 2 * math.pi
+_EXACT_BAND = 1e-6
+"""Pixels either side of a tank box's edges within which pymunk alone decides whether a bullet's flight touches it:
+farther from them the box arithmetic gives pymunk's answer (both err by some 1e-11 px), at a fraction of its cost."""
 
 TANK_CATEGORY = 0b001
 """pymunk collision category of tank boxes."""
@@ -85,8 +88,17 @@ class ArenaSpace:
                 body.position = position
                 self.space.reindex_shapes_for_body(body)
 
-    def segment_hits_tank(self, index: int, x0: float, y0: float, x1: float, y1: float) -> bool:
-        """True if the segment (x0, y0)-(x1, y1) touches tank ``index``'s box, including a segment inside it."""
+    def segment_hits_tank(self, index: int, x0: float, y0: float, x1: float, y1: float, cx: float,
+                          cy: float) -> bool:
+        """True if the segment (x0, y0)-(x1, y1) touches tank ``index``'s box (centred on (cx, cy), where the tank
+        was last moved), including a segment inside it. pymunk's test, asked only near the box's edges."""
+        half, band = _HALF, _EXACT_BAND
+        if segment_intersects_box(x0, y0, x1, y1, cx - half + band, cy - half + band, cx + half - band,
+                                  cy + half - band):
+            return True
+        if not segment_intersects_box(x0, y0, x1, y1, cx - half - band, cy - half - band, cx + half + band,
+                                      cy + half + band):
+            return False
         self.sync(index)
         shape = self.tank_shapes[index]
         if shape.segment_query((x0, y0), (x1, y1), 0.0) is not None:

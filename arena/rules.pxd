@@ -6,7 +6,7 @@
 # every float); ``hypot`` stays Python's own algorithm.
 from libc cimport math
 
-cdef double _PI, _TWO_PI, _ACCELERATION, _DECELERATION
+cdef double _PI, _TWO_PI, _ACCELERATION, _DECELERATION, _MAX_VELOCITY, _MAX_TURN_RATE, _NEAR_DELTA
 
 cpdef turn_rate(velocity)
 cpdef turn_step(remaining, rate)
@@ -25,9 +25,11 @@ cpdef normal_relative_angle(angle)
 cpdef normal_near_absolute_angle(angle)
 
 # the float-only paths the engine calls every turn
+cpdef double turn_rate_float(double velocity)
 cpdef double turn_step_float(double remaining, double rate)
 cpdef double new_velocity_float(double velocity, double distance, double max_velocity)
 cpdef double stopping_distance_float(double velocity)
 cpdef double normal_absolute_angle_float(double angle)
 cpdef double normal_relative_angle_float(double angle)
 cpdef double normal_near_absolute_angle_float(double angle)
+cpdef bint is_near(double value1, double value2)

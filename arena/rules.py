@@ -44,12 +44,14 @@ DECELERATION = 2.0
 _ACCELERATION, _DECELERATION = ACCELERATION, DECELERATION  # C doubles in the compiled build
 MAX_TURN_RATE = math.radians(10.0)
 """Body turn rate at standstill, radians per turn."""
+_MAX_VELOCITY, _MAX_TURN_RATE = MAX_VELOCITY, MAX_TURN_RATE  # C doubles in the compiled build
 GUN_TURN_RATE = math.radians(20.0)
 """Gun turn rate relative to the body, radians per turn."""
 RADAR_TURN_RATE = math.radians(45.0)
 """Radar turn rate relative to the gun, radians per turn."""
 NEAR_DELTA = 1e-5
 """Tolerance of Robocode's ``Utils.isNear`` and of the heading snap to the compass points."""
+_NEAR_DELTA = NEAR_DELTA  # a C double in the compiled build
 
 # --- guns and bullets -------------------------------------------------------------------------------------------
 MIN_BULLET_POWER = 0.1
@@ -113,6 +115,11 @@ MAX_EVENT_QUEUE = 256
 def turn_rate(velocity: Number) -> Number:
     """Body turn rate in radians per turn at a given velocity: 10 - 0.75|v| degrees (Robocode's own formula)."""
     return (0.4 + 0.6 * (1 - abs(velocity) / MAX_VELOCITY)) * MAX_TURN_RATE
+
+
+def turn_rate_float(velocity: float) -> float:
+    """:func:`turn_rate` of one float (the engine's per-turn path: a C function in the compiled build)."""
+    return (0.4 + 0.6 * (1 - abs(velocity) / _MAX_VELOCITY)) * _MAX_TURN_RATE
 
 
 def turn_rate_degrees(velocity: Number) -> Number:
@@ -321,7 +328,7 @@ def normal_near_absolute_angle_float(angle: float) -> float:
 
 def is_near(value1: float, value2: float) -> bool:
     """True if two values differ by less than 1e-5 (Robocode's ``Utils.isNear``)."""
-    return abs(value1 - value2) < NEAR_DELTA
+    return abs(value1 - value2) < _NEAR_DELTA
 
 
 def wall_bearing(heading: float, wall: str) -> float:
