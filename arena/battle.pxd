@@ -19,6 +19,8 @@ cdef tuple _SCANNED_FIELDS
 
 @cython.locals(setters=tuple, i=Py_ssize_t)
 cdef _scanned_event(tuple values)
+@cython.locals(tan_heading=double)
+cdef tuple _along_heading(double heading, double fix_x, double fix_y)
 
 cdef class _RobotPeer:
     cdef public int index, skipped_turns, busy_turns
@@ -27,8 +29,8 @@ cdef class _RobotPeer:
     cdef public double x, y, box_x, box_y, heading, gun_heading, radar_heading
     cdef public double last_heading, last_gun_heading, last_radar_heading, velocity, energy, gun_heat
     cdef public bint alive, is_winner, in_collision, is_overdriving, scan, turned_radar_with_gun
-    cdef public bint energy_drained, finished, sentry, droid, leader
-    cdef public object team, teammates
+    cdef public bint energy_drained, finished, sentry, droid, leader, takes_wall_damage
+    cdef public object team, teammates, begin_think
 
 cdef class _BulletPeer:
     cdef public _RobotPeer owner, victim
@@ -51,7 +53,7 @@ cdef class Battle:
     cdef double[::1] _uniforms
     cdef public Watchdog _watchdog
     cdef public bint _halting, _painting, _sentries, _hide_names
-    cdef public int _uniform_pos, _bullet_ids, _num_rounds
+    cdef public int _uniform_pos, _bullet_ids, _num_rounds, _inactivity_time, _victory_lap_turns, _turn_cap
     cdef public double _width, _height, _gun_cooling_rate
     cdef public ArenaSpace space
 

@@ -305,13 +305,18 @@ class _RobotPeer:
                  "gun_heading", "radar_heading", "last_heading", "last_gun_heading", "last_radar_heading",
                  "velocity", "energy", "gun_heat", "commands", "alive", "is_winner", "in_collision",
                  "is_overdriving", "scan", "turned_radar_with_gun", "scan_arc", "energy_drained", "finished",
-                 "skipped_turns", "busy_turns", "events", "state", "sentry", "droid", "team", "teammates", "leader")
+                 "skipped_turns", "busy_turns", "events", "state", "sentry", "droid", "team", "teammates", "leader",
+                 "takes_wall_damage", "begin_think")
 
     def __init__(self, index: int, name: str, controller: Controller, robot_count: int) -> None:
         self.index = index
         self.name = name
         self.controller = controller
         self.kind = controller.kind
+        self.begin_think = getattr(controller, "begin_think", None)
+        """A sandboxed bot's controller's ``begin_think`` (see ``_wake_robots``), or None; looked up once."""
+        self.takes_wall_damage = self.kind.takes_wall_damage
+        """Its kind's rule (an enum property), read once: a wall or obstacle hit costs it energy."""
         self.sentry = bool(getattr(controller, "is_sentry", False))
         """A sentry robot (Robocode's ``BorderSentry``): it stays in the border area and does not count to win."""
         self.stats = RobotStatistics(name, robot_count, sentry=self.sentry)
@@ -365,6 +370,9 @@ class Battle:
         self._gun_cooling_rate = settings.gun_cooling_rate
         self._num_rounds = settings.num_rounds
         self._turn_time_limit = settings.turn_time_limit
+        self._inactivity_time = settings.inactivity_time
+        self._victory_lap_turns = settings.victory_lap_turns
+        self._turn_cap = settings.max_turns_per_round or 0  # 0: no cap
         self.seed = seed
         self.rng = np.random.default_rng(seed)
         self.positions = list(positions) if positions else []
@@ -489,8 +497,7 @@ class Battle:
         if (self._contestants_alive(None) if self.teams else self._robots_alive()) <= 1:
             self._shutdown_turn()
         self.inactive_turn_count += 1
-        cap = self.settings.max_turns_per_round
-        if self.end_timer > self.settings.victory_lap_turns or (cap is not None and self.time >= cap):
+        if self.end_timer > self._victory_lap_turns or (self._turn_cap and self.time >= self._turn_cap):
             self.round_over = True
         if self.round_over:
             self._finish_round()
@@ -800,7 +807,11 @@ class Battle:
             elif bullet.frame >= _BULLET_EXPLOSION_TURNS:
                 bullet.state = "inactive"
             bullet.sync()
-        self.bullets = [b for b in self.bullets if b.state != "inactive"]
+        kept = []
+        for bullet in self.bullets:  # a loop, not a comprehension: ``bullet`` is typed (a C field read) only here
+            if bullet.state != "inactive":
+                kept.append(bullet)
+        self.bullets = kept
 
     def _check_bullet_hits_obstacle(self, bullet: _BulletPeer) -> None:
         x0, y0, x1, y1 = bullet.last_x, bullet.last_y, bullet.x, bullet.y  # this turn's flight
@@ -876,7 +887,7 @@ class Battle:
 
     def _move_robots(self) -> None:
         """Step 4a: move every robot (random order), with wall and robot collisions and the inactivity zap."""
-        zap = _INACTIVITY_ZAP if self.inactive_turn_count > self.settings.inactivity_time else 0.0
+        zap = _INACTIVITY_ZAP if self.inactive_turn_count > self._inactivity_time else 0.0
         robot: _RobotPeer
         for robot in self._shuffled(self.robots):
             self._perform_move(robot, zap)
@@ -989,7 +1000,7 @@ class Battle:
         fix_x, fix_y = _along_heading(heading, fix_x, fix_y)
         robot.x = min(max(x + fix_x, _HALF), width - _HALF)
         robot.y = min(max(y + fix_y, _HALF), height - _HALF)
-        if robot.kind.takes_wall_damage:
+        if robot.takes_wall_damage:
             self._set_energy(robot, robot.energy - rules.wall_hit_damage(robot.velocity), reset_inactivity=False)
         self._update_box(robot)
         commands.distance_remaining = 0.0
@@ -1035,7 +1046,7 @@ class Battle:
         elif max_y - y <= rules.MAX_VELOCITY:
             y = float(max_y)
         robot.x, robot.y = x, y
-        if robot.kind.takes_wall_damage:
+        if robot.takes_wall_damage:
             self._set_energy(robot, robot.energy - rules.wall_hit_damage(robot.velocity), reset_inactivity=False)
         self._update_box(robot)
         commands.distance_remaining = 0.0
@@ -1051,7 +1062,7 @@ class Battle:
         point = shape.point_query((robot.x, robot.y)).point
         bearing = math.atan2(point[0] - robot.x, point[1] - robot.y) - robot.heading
         self._add_event(robot, HitWallEvent(time=self.time, bearing_radians=rules.normal_relative_angle_float(bearing)))
-        if robot.kind.takes_wall_damage:
+        if robot.takes_wall_damage:
             self._set_energy(robot, robot.energy - rules.wall_hit_damage(robot.velocity), reset_inactivity=False)
         robot.x, robot.y = last_x, last_y
         self._update_box(robot)
@@ -1236,7 +1247,7 @@ class Battle:
             status = self._status(robot, alive)
             events = robot.events
             robot.events = []
-            begin = getattr(robot.controller, "begin_think", None)
+            begin = robot.begin_think
             if begin is None:
                 self._call_controller(robot, robot.controller.think, (status, events), False)
             else:  # a bot in another process: every such bot thinks at once, then each answer is collected

@@ -33,3 +33,4 @@ cpdef double normal_absolute_angle_float(double angle)
 cpdef double normal_relative_angle_float(double angle)
 cpdef double normal_near_absolute_angle_float(double angle)
 cpdef bint is_near(double value1, double value2)
+cpdef double wall_bearing(double heading, str wall) except? -1

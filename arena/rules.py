@@ -331,10 +331,13 @@ def is_near(value1: float, value2: float) -> bool:
     return abs(value1 - value2) < _NEAR_DELTA
 
 
+_WALL_HEADINGS = {"north": 0.0, "east": _PI / 2, "south": _PI, "west": 3 * _PI / 2}
+"""Each wall's absolute heading from the battlefield's centre."""
+
+
 def wall_bearing(heading: float, wall: str) -> float:
     """Bearing of a wall ('north', 'east', 'south', 'west') relative to a body heading, in [-pi, pi)."""
-    absolute = {"north": 0.0, "east": _PI / 2, "south": _PI, "west": 3 * _PI / 2}[wall]
-    return normal_relative_angle(absolute - heading)
+    return normal_relative_angle_float(_WALL_HEADINGS[wall] - heading)
 
 
 def bullet_kill_bonus(damage_dealt: Number) -> Number:
