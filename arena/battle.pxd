@@ -60,6 +60,7 @@ cdef class Battle:
     cdef double _uniform(self) except? -1
     @cython.locals(out=list, n=Py_ssize_t, i=Py_ssize_t, j=Py_ssize_t, pos=Py_ssize_t, uniforms=double[::1], u=double)
     cdef list _shuffled(self, list items)
+    cdef Py_ssize_t _shuffle_draws(self, Py_ssize_t n) except -1
     cdef _place(self, _RobotPeer robot)
     cdef bint _valid_spot(self, _RobotPeer robot) except -1
     cdef _statics(self, _RobotPeer robot)
@@ -69,6 +70,7 @@ cdef class Battle:
     cdef _check_bullet_hits_obstacle(self, _BulletPeer bullet)
     cdef _check_bullet_hits_robot(self, _BulletPeer bullet)
     cdef _check_bullet_hits_bullet(self, _BulletPeer bullet)
+    cdef bint _bullets_meet(self, _BulletPeer bullet, _BulletPeer other) except -1
     cdef _move_robots(self)
     cdef _perform_move(self, _RobotPeer robot, double zap)
     cdef _update_heading(self, _RobotPeer robot, Commands commands)

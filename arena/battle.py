@@ -649,17 +649,24 @@ class Battle:
         n = len(out)
         if n < 2:
             return out
-        if self._uniform_pos + n > len(self._uniforms):
-            self._uniforms = memoryview(self.rng.random(max(1024, n)))  # more than 1,024 bullets can be in flight
-            self._uniform_pos = 0
-        uniforms, pos = self._uniforms, self._uniform_pos
+        pos = self._shuffle_draws(n)
+        uniforms = self._uniforms
         for i in range(n - 1, 0, -1):
             u = uniforms[pos]
             j = int(u * (i + 1))
             pos += 1
             out[i], out[j] = out[j], out[i]
-        self._uniform_pos = pos
         return out
+
+    def _shuffle_draws(self, n) -> int:  # noqa: ANN001 - typed in battle.pxd (a C method)
+        """Take the n - 1 draws of a shuffle of n >= 2 items; returns where they start in the block (refilled first
+        if it has fewer than n left)."""
+        if self._uniform_pos + n > len(self._uniforms):
+            self._uniforms = memoryview(self.rng.random(max(1024, n)))  # more than 1,024 bullets can be in flight
+            self._uniform_pos = 0
+        start = self._uniform_pos
+        self._uniform_pos += n - 1
+        return start
 
     # --- round start ------------------------------------------------------------------------------------------
     def _place(self, robot: _RobotPeer) -> None:
@@ -861,19 +868,19 @@ class Battle:
         bullet.victim_dx, bullet.victim_dy = bullet.x - victim.x, bullet.y - victim.y
 
     def _check_bullet_hits_bullet(self, bullet: _BulletPeer) -> None:
-        ax0, ay0, ax1, ay1 = bullet.last_x, bullet.last_y, bullet.x, bullet.y  # this turn's flight
+        """The first bullet (in random order, of three or more) that ``bullet`` meets and it are both hit."""
+        bullets = self.bullets
         other: _BulletPeer
-        for other in self._shuffled(self.bullets) if len(self.bullets) > 2 else self.bullets:
-            if other is bullet or not other.active or other.owner is bullet.owner:
-                continue
-            # a bullet still flying: its last flight (this turn's, if it has moved yet)
-            bx0, by0, bx1, by1 = other.last_x, other.last_y, other.x, other.y
-            if (max(ax0, ax1) < min(bx0, bx1) or max(bx0, bx1) < min(ax0, ax1)
-                    or max(ay0, ay1) < min(by0, by1) or max(by0, by1) < min(ay0, ay1)):
-                continue  # the segments' bounding boxes are apart
-            if geometry.segments_intersect(ax0, ay0, ax1, ay1, bx0, by0, bx1, by1):
-                if (bullet.owner.sentry or other.owner.sentry) and self._in_safe_zone(bullet.x, bullet.y):
-                    continue  # a sentry's bullets do not meet others inside the safe zone
+        if len(bullets) > 2:
+            for other in bullets:
+                if self._bullets_meet(bullet, other):
+                    bullets = self._shuffled(bullets)
+                    break
+            else:  # it meets none, in any order: only the shuffle's draws are taken, not its list
+                self._shuffle_draws(len(bullets))
+                return
+        for other in bullets:
+            if self._bullets_meet(bullet, other):
                 b: _BulletPeer
                 for b in (bullet, other):
                     b.hit("hit_bullet")
@@ -884,6 +891,21 @@ class Battle:
                 self._add_event(other.owner, BulletHitBulletEvent(time=self.time, bullet=other.bullet,
                                                                   hit_bullet=bullet.bullet))
                 return
+
+    def _bullets_meet(self, bullet: _BulletPeer, other: _BulletPeer) -> bool:
+        """Whether ``bullet``'s flight this turn crosses ``other``'s last one (another robot's bullet still flying)."""
+        if other is bullet or not other.active or other.owner is bullet.owner:
+            return False
+        ax0, ay0, ax1, ay1 = bullet.last_x, bullet.last_y, bullet.x, bullet.y  # this turn's flight
+        # a bullet still flying: its last flight (this turn's, if it has moved yet)
+        bx0, by0, bx1, by1 = other.last_x, other.last_y, other.x, other.y
+        if (max(ax0, ax1) < min(bx0, bx1) or max(bx0, bx1) < min(ax0, ax1)
+                or max(ay0, ay1) < min(by0, by1) or max(by0, by1) < min(ay0, ay1)):
+            return False  # the segments' bounding boxes are apart
+        if not geometry.segments_intersect(ax0, ay0, ax1, ay1, bx0, by0, bx1, by1):
+            return False
+        # a sentry's bullets do not meet others inside the safe zone
+        return not ((bullet.owner.sentry or other.owner.sentry) and self._in_safe_zone(bullet.x, bullet.y))
 
     def _move_robots(self) -> None:
         """Step 4a: move every robot (random order), with wall and robot collisions and the inactivity zap."""
