@@ -305,13 +305,18 @@ class _RobotPeer:
                  "gun_heading", "radar_heading", "last_heading", "last_gun_heading", "last_radar_heading",
                  "velocity", "energy", "gun_heat", "commands", "alive", "is_winner", "in_collision",
                  "is_overdriving", "scan", "turned_radar_with_gun", "scan_arc", "energy_drained", "finished",
-                 "skipped_turns", "busy_turns", "events", "state", "sentry", "droid", "team", "teammates", "leader")
+                 "skipped_turns", "busy_turns", "events", "state", "sentry", "droid", "team", "teammates", "leader",
+                 "takes_wall_damage", "begin_think")
 
     def __init__(self, index: int, name: str, controller: Controller, robot_count: int) -> None:
         self.index = index
         self.name = name
         self.controller = controller
         self.kind = controller.kind
+        self.begin_think = getattr(controller, "begin_think", None)
+        """A sandboxed bot's controller's ``begin_think`` (see ``_wake_robots``), or None; looked up once."""
+        self.takes_wall_damage = self.kind.takes_wall_damage
+        """Its kind's rule (an enum property), read once: a wall or obstacle hit costs it energy."""
         self.sentry = bool(getattr(controller, "is_sentry", False))
         """A sentry robot (Robocode's ``BorderSentry``): it stays in the border area and does not count to win."""
         self.stats = RobotStatistics(name, robot_count, sentry=self.sentry)
@@ -365,6 +370,9 @@ class Battle:
         self._gun_cooling_rate = settings.gun_cooling_rate
         self._num_rounds = settings.num_rounds
         self._turn_time_limit = settings.turn_time_limit
+        self._inactivity_time = settings.inactivity_time
+        self._victory_lap_turns = settings.victory_lap_turns
+        self._turn_cap = settings.max_turns_per_round or 0  # 0: no cap
         self.seed = seed
         self.rng = np.random.default_rng(seed)
         self.positions = list(positions) if positions else []
@@ -397,13 +405,16 @@ class Battle:
         self.handler_exceptions: dict[str, int] = {}
         self._dead_this_turn: list[_RobotPeer] = []
         self._halting = False
-        self._uniforms: list[float] = []
+        self._uniforms = memoryview(np.empty(0))
+        """The block of uniform draws being used up: a memoryview, whose items are floats (a typed C buffer in the
+        compiled build: no float object per draw)."""
         self._uniform_pos = 0
         self._watchdog = Watchdog(settings.hang_timeout, settings.hang_backstop)
         self._observers: list[Callable[[TurnSnapshot], None]] = []
         self._bullet_ids = 0
         self._painting = False
         self._sentries = any(r.sentry for r in self.robots)
+        self._hide_names = settings.hide_enemy_names
 
     # --- public API ---------------------------------------------------------------------------------------------
     def set_painting(self, enabled: bool = True) -> None:
@@ -486,8 +497,7 @@ class Battle:
         if (self._contestants_alive(None) if self.teams else self._robots_alive()) <= 1:
             self._shutdown_turn()
         self.inactive_turn_count += 1
-        cap = self.settings.max_turns_per_round
-        if self.end_timer > self.settings.victory_lap_turns or (cap is not None and self.time >= cap):
+        if self.end_timer > self._victory_lap_turns or (self._turn_cap and self.time >= self._turn_cap):
             self.round_over = True
         if self.round_over:
             self._finish_round()
@@ -627,7 +637,7 @@ class Battle:
     def _uniform(self) -> float:
         """The next uniform [0, 1) draw of the battle's generator (drawn in blocks for speed)."""
         if self._uniform_pos >= len(self._uniforms):
-            self._uniforms = self.rng.random(1024).tolist()
+            self._uniforms = memoryview(self.rng.random(1024))
             self._uniform_pos = 0
         value = self._uniforms[self._uniform_pos]
         self._uniform_pos += 1
@@ -639,17 +649,24 @@ class Battle:
         n = len(out)
         if n < 2:
             return out
-        if self._uniform_pos + n > len(self._uniforms):
-            self._uniforms = self.rng.random(max(1024, n)).tolist()  # more than 1,024 bullets can be in flight
-            self._uniform_pos = 0
-        uniforms, pos = self._uniforms, self._uniform_pos
+        pos = self._shuffle_draws(n)
+        uniforms = self._uniforms
         for i in range(n - 1, 0, -1):
             u = uniforms[pos]
             j = int(u * (i + 1))
             pos += 1
             out[i], out[j] = out[j], out[i]
-        self._uniform_pos = pos
         return out
+
+    def _shuffle_draws(self, n) -> int:  # noqa: ANN001 - typed in battle.pxd (a C method)
+        """Take the n - 1 draws of a shuffle of n >= 2 items; returns where they start in the block (refilled first
+        if it has fewer than n left)."""
+        if self._uniform_pos + n > len(self._uniforms):
+            self._uniforms = memoryview(self.rng.random(max(1024, n)))  # more than 1,024 bullets can be in flight
+            self._uniform_pos = 0
+        start = self._uniform_pos
+        self._uniform_pos += n - 1
+        return start
 
     # --- round start ------------------------------------------------------------------------------------------
     def _place(self, robot: _RobotPeer) -> None:
@@ -797,7 +814,11 @@ class Battle:
             elif bullet.frame >= _BULLET_EXPLOSION_TURNS:
                 bullet.state = "inactive"
             bullet.sync()
-        self.bullets = [b for b in self.bullets if b.state != "inactive"]
+        kept = []
+        for bullet in self.bullets:  # a loop, not a comprehension: ``bullet`` is typed (a C field read) only here
+            if bullet.state != "inactive":
+                kept.append(bullet)
+        self.bullets = kept
 
     def _check_bullet_hits_obstacle(self, bullet: _BulletPeer) -> None:
         x0, y0, x1, y1 = bullet.last_x, bullet.last_y, bullet.x, bullet.y  # this turn's flight
@@ -810,14 +831,16 @@ class Battle:
 
     def _check_bullet_hits_robot(self, bullet: _BulletPeer) -> None:
         x0, y0, x1, y1 = bullet.last_x, bullet.last_y, bullet.x, bullet.y  # this turn's flight
-        hit = [r for r in self.robots
-               if r.alive and r is not bullet.owner
-               and geometry.segment_box_bounds_overlap(x0, y0, x1, y1, r.box_x, r.box_y)
-               and self.space.segment_hits_tank(r.index, x0, y0, x1, y1)]
+        owner = bullet.owner
+        hit = []
+        r: _RobotPeer
+        for r in self.robots:  # a loop, not a comprehension: ``r`` is typed (C field reads) only here
+            if (r.alive and r is not owner and geometry.segment_box_bounds_overlap(x0, y0, x1, y1, r.box_x, r.box_y)
+                    and self.space.segment_hits_tank(r.index, x0, y0, x1, y1, r.box_x, r.box_y)):
+                hit.append(r)
         if not hit:
             return
-        victim = hit[0] if len(hit) == 1 else self._shuffled(hit)[0]
-        owner = bullet.owner
+        victim: _RobotPeer = hit[0] if len(hit) == 1 else self._shuffled(hit)[0]
         bullet.hit("hit_victim")
         bullet.victim = victim
         damage = rules.bullet_damage(bullet.power)
@@ -845,19 +868,19 @@ class Battle:
         bullet.victim_dx, bullet.victim_dy = bullet.x - victim.x, bullet.y - victim.y
 
     def _check_bullet_hits_bullet(self, bullet: _BulletPeer) -> None:
-        ax0, ay0, ax1, ay1 = bullet.last_x, bullet.last_y, bullet.x, bullet.y  # this turn's flight
+        """The first bullet (in random order, of three or more) that ``bullet`` meets and it are both hit."""
+        bullets = self.bullets
         other: _BulletPeer
-        for other in self._shuffled(self.bullets) if len(self.bullets) > 2 else self.bullets:
-            if other is bullet or not other.active or other.owner is bullet.owner:
-                continue
-            # a bullet still flying: its last flight (this turn's, if it has moved yet)
-            bx0, by0, bx1, by1 = other.last_x, other.last_y, other.x, other.y
-            if (max(ax0, ax1) < min(bx0, bx1) or max(bx0, bx1) < min(ax0, ax1)
-                    or max(ay0, ay1) < min(by0, by1) or max(by0, by1) < min(ay0, ay1)):
-                continue  # the segments' bounding boxes are apart
-            if geometry.segments_intersect(ax0, ay0, ax1, ay1, bx0, by0, bx1, by1):
-                if (bullet.owner.sentry or other.owner.sentry) and self._in_safe_zone(bullet.x, bullet.y):
-                    continue  # a sentry's bullets do not meet others inside the safe zone
+        if len(bullets) > 2:
+            for other in bullets:
+                if self._bullets_meet(bullet, other):
+                    bullets = self._shuffled(bullets)
+                    break
+            else:  # it meets none, in any order: only the shuffle's draws are taken, not its list
+                self._shuffle_draws(len(bullets))
+                return
+        for other in bullets:
+            if self._bullets_meet(bullet, other):
                 b: _BulletPeer
                 for b in (bullet, other):
                     b.hit("hit_bullet")
@@ -869,9 +892,24 @@ class Battle:
                                                                   hit_bullet=bullet.bullet))
                 return
 
+    def _bullets_meet(self, bullet: _BulletPeer, other: _BulletPeer) -> bool:
+        """Whether ``bullet``'s flight this turn crosses ``other``'s last one (another robot's bullet still flying)."""
+        if other is bullet or not other.active or other.owner is bullet.owner:
+            return False
+        ax0, ay0, ax1, ay1 = bullet.last_x, bullet.last_y, bullet.x, bullet.y  # this turn's flight
+        # a bullet still flying: its last flight (this turn's, if it has moved yet)
+        bx0, by0, bx1, by1 = other.last_x, other.last_y, other.x, other.y
+        if (max(ax0, ax1) < min(bx0, bx1) or max(bx0, bx1) < min(ax0, ax1)
+                or max(ay0, ay1) < min(by0, by1) or max(by0, by1) < min(ay0, ay1)):
+            return False  # the segments' bounding boxes are apart
+        if not geometry.segments_intersect(ax0, ay0, ax1, ay1, bx0, by0, bx1, by1):
+            return False
+        # a sentry's bullets do not meet others inside the safe zone
+        return not ((bullet.owner.sentry or other.owner.sentry) and self._in_safe_zone(bullet.x, bullet.y))
+
     def _move_robots(self) -> None:
         """Step 4a: move every robot (random order), with wall and robot collisions and the inactivity zap."""
-        zap = _INACTIVITY_ZAP if self.inactive_turn_count > self.settings.inactivity_time else 0.0
+        zap = _INACTIVITY_ZAP if self.inactive_turn_count > self._inactivity_time else 0.0
         robot: _RobotPeer
         for robot in self._shuffled(self.robots):
             self._perform_move(robot, zap)
@@ -909,7 +947,7 @@ class Battle:
         remaining = commands.body_turn_remaining
         if remaining == 0:
             return
-        step = rules.turn_step_float(remaining, min(commands.max_turn_rate, rules.turn_rate(robot.velocity)))
+        step = rules.turn_step_float(remaining, min(commands.max_turn_rate, rules.turn_rate_float(robot.velocity)))
         robot.heading += step
         robot.gun_heading += step
         robot.radar_heading += step
@@ -984,7 +1022,7 @@ class Battle:
         fix_x, fix_y = _along_heading(heading, fix_x, fix_y)
         robot.x = min(max(x + fix_x, _HALF), width - _HALF)
         robot.y = min(max(y + fix_y, _HALF), height - _HALF)
-        if robot.kind.takes_wall_damage:
+        if robot.takes_wall_damage:
             self._set_energy(robot, robot.energy - rules.wall_hit_damage(robot.velocity), reset_inactivity=False)
         self._update_box(robot)
         commands.distance_remaining = 0.0
@@ -1030,7 +1068,7 @@ class Battle:
         elif max_y - y <= rules.MAX_VELOCITY:
             y = float(max_y)
         robot.x, robot.y = x, y
-        if robot.kind.takes_wall_damage:
+        if robot.takes_wall_damage:
             self._set_energy(robot, robot.energy - rules.wall_hit_damage(robot.velocity), reset_inactivity=False)
         self._update_box(robot)
         commands.distance_remaining = 0.0
@@ -1046,7 +1084,7 @@ class Battle:
         point = shape.point_query((robot.x, robot.y)).point
         bearing = math.atan2(point[0] - robot.x, point[1] - robot.y) - robot.heading
         self._add_event(robot, HitWallEvent(time=self.time, bearing_radians=rules.normal_relative_angle_float(bearing)))
-        if robot.kind.takes_wall_damage:
+        if robot.takes_wall_damage:
             self._set_energy(robot, robot.energy - rules.wall_hit_damage(robot.velocity), reset_inactivity=False)
         robot.x, robot.y = last_x, last_y
         self._update_box(robot)
@@ -1231,7 +1269,7 @@ class Battle:
             status = self._status(robot, alive)
             events = robot.events
             robot.events = []
-            begin = getattr(robot.controller, "begin_think", None)
+            begin = robot.begin_think
             if begin is None:
                 self._call_controller(robot, robot.controller.think, (status, events), False)
             else:  # a bot in another process: every such bot thinks at once, then each answer is collected
@@ -1410,7 +1448,7 @@ class Battle:
         return [r.stats for r in self.robots if r.team == robot.team]
 
     def _name_for(self, viewer: _RobotPeer, other: _RobotPeer) -> str:
-        if self.settings.hide_enemy_names and (viewer.team is None or viewer.team != other.team):
+        if self._hide_names and (viewer.team is None or viewer.team != other.team):
             return f"#{other.index + 1}"
         return other.name
 
