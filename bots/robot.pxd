@@ -8,11 +8,15 @@ from arena.controller cimport Commands
 cdef class BotController
 
 cdef class _EventManager:
-    cdef public object robot, queue, custom_events, top_event, interruptible, priorities, handlers
+    cdef public object robot, top_event
+    cdef public list queue, custom_events
+    cdef public dict interruptible, priorities, handlers
     cdef public long long top_priority
     cdef public bint wants_status, paints
 
+    cpdef priority(self, event)
     cpdef new_turn(self, status, events=*)
+    @cython.locals(queue=list)
     cpdef process_events(self, time)
 
 cdef class Robot:
@@ -22,8 +26,15 @@ cdef class Robot:
     cdef public double _fired_energy, _fired_heat
     cdef public bint _stopped, _testing_condition, _painting
 
+    # what the setters call every turn: C calls (a bot's override of one still runs, as cpdef dispatches to it)
+    cpdef get_energy(self)
+    cpdef get_gun_heat(self)
     @cython.locals(controller=BotController)
     cpdef execute_turn(self)
+    cpdef _set_move(self, distance)
+    cpdef _set_turn_body(self, radians)
+    @cython.locals(controller=BotController)
+    cpdef _set_fire(self, power)
 
 cdef class AdvancedRobot(Robot):
     pass

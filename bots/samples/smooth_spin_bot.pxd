@@ -6,14 +6,15 @@ cimport cython
 from libc cimport math
 
 # the geometry's constants as C doubles (so not attributes of the compiled module)
-cdef double STICK, SPEED, HALF, SPIN_RATE, RADIUS, FULL_RIGHT
+cdef double STICK, SPEED, HALF, SPIN_RATE, RADIUS, FULL_RIGHT, STICK_REACH
 
 cpdef bint stick_inside(double x, double y, double heading, double width, double height)
-cpdef tuple spin_centre(double x, double y, double move_heading)
+# C tuples: called from C, they return without building a Python tuple (from Python, they return one)
+cpdef (double, double) spin_centre(double x, double y, double move_heading)
 @cython.locals(reach=cython.double)
 cpdef bint circle_is_open(double cx, double cy, double width, double height)
 @cython.locals(move_heading=cython.double, cx=cython.double, cy=cython.double, entering=cython.bint,
                next_heading=cython.double, desired=cython.double, turn=cython.double, back_turn=cython.double,
                poke_ahead=cython.bint, poke_back=cython.bint)
-cpdef tuple steer(double x, double y, double heading, double velocity, long direction, bint avoiding,
-                  double width, double height)
+cpdef (double, long, bint) steer(double x, double y, double heading, double velocity, long direction,
+                                 bint avoiding, double width, double height)

@@ -18,6 +18,7 @@ HALF = 18.0  # half a robot: the centre must stay this far from every wall
 SPIN_RATE = math.radians(10 - 0.75 * SPEED)  # body turn rate at SPEED: 6.25 deg/turn
 RADIUS = SPEED / SPIN_RATE  # radius of the spin circle, about 45.8 px
 FULL_RIGHT = math.radians(10)  # "as far right as allowed": the engine caps it at 10 - 0.75 |v| deg/turn
+STICK_REACH = HALF + hypot(RADIUS, STICK)  # a spin circle's centre this far off the walls keeps the stick inside
 
 
 def stick_inside(x: float, y: float, heading: float, width: float, height: float) -> bool:
@@ -34,9 +35,9 @@ def spin_centre(x: float, y: float, move_heading: float) -> tuple[float, float]:
 
 def circle_is_open(cx: float, cy: float, width: float, height: float) -> bool:
     """True if the stick, held out along the spin circle around (cx, cy), stays inside the walls all round."""
-    # Every tip lies hypot(RADIUS, STICK) from the centre. On a small field, settle for a centre that is
-    # 2 radii or less from the middle, so that there is always room to spin.
-    reach = min(HALF + hypot(RADIUS, STICK), width / 2 - 2 * RADIUS, height / 2 - 2 * RADIUS)
+    # Every tip lies hypot(RADIUS, STICK) from the centre (STICK_REACH). On a small field, settle for a centre
+    # that is 2 radii or less from the middle, so that there is always room to spin.
+    reach = min(STICK_REACH, width / 2 - 2 * RADIUS, height / 2 - 2 * RADIUS)
     return reach <= cx <= width - reach and reach <= cy <= height - reach
 
 
