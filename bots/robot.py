@@ -1140,10 +1140,12 @@ class BotController:
     def think(self, status: RobotStatus, events: Sequence[Event]) -> None:
         """Resume the bot with the new turn's status and events; it runs until its next turn ends."""
         g = self._greenlet
-        if g is None or g.dead:
+        if g is None:  # not started, or its code has ended (``_run_bot`` drops it): no need to ask g.dead
             return
         engine = _getcurrent()
         if engine is not self.engine:  # the engine runs in another greenlet than last turn: the bot returns there
+            if g.dead:  # a greenlet of a thread that has ended
+                return
             self.engine = g.parent = engine
         g.switch(status, events)
 
@@ -1220,5 +1222,7 @@ def _run_bot(link: weakref.ref[BotController], robot: Robot, status: RobotStatus
             controller.failure = traceback.format_exc(limit=-_TRACEBACK_FRAMES)
     finally:
         controller = link()
+        if controller is not None and controller._greenlet is _getcurrent():
+            controller._greenlet = None  # this code has ended: the controller has nothing left to resume
         if controller is not None and robot.out.lines:
             controller.output.extend(f"[{controller.name}] {line}" for line in robot.out.lines)
