@@ -46,6 +46,8 @@ JAVA_ERRORS = (RecursionError, MemoryError)
 not an ``Exception`` (``SystemExit``, ``KeyboardInterrupt``), they are not caught in a handler and disable the bot."""
 
 _MAX_EVENT_AGE = rules.MAX_EVENT_AGE
+_MAX_VELOCITY = rules.MAX_VELOCITY  # the setters' caps: a module global is found faster than rules' attribute
+_MAX_TURN_RATE = rules.MAX_TURN_RATE
 _TRACEBACK_FRAMES = 30
 """Innermost frames kept of a failing bot's traceback (a runaway recursion has thousands)."""
 _getcurrent = greenlet.getcurrent
@@ -794,7 +796,7 @@ class AdvancedRobot(Robot):
         if math.isnan(velocity):
             self.out.print(f"You cannot set_max_velocity to: {velocity}")
             return
-        self._commands.max_velocity = min(abs(velocity), rules.MAX_VELOCITY)
+        self._commands.max_velocity = min(abs(velocity), _MAX_VELOCITY)
 
     def set_max_turn_rate(self, degrees: float) -> None:
         """Cap the body's turn rate (0 to 10 degrees per turn)."""
@@ -805,7 +807,7 @@ class AdvancedRobot(Robot):
         if math.isnan(radians):
             self.out.print(f"You cannot set_max_turn_rate to: {radians}")
             return
-        self._commands.max_turn_rate = min(abs(radians), rules.MAX_TURN_RATE)
+        self._commands.max_turn_rate = min(abs(radians), _MAX_TURN_RATE)
 
     def set_stop(self, overwrite: bool = False) -> None:
         """Stop at the next execute, remembering what was left."""
