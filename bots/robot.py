@@ -46,6 +46,8 @@ JAVA_ERRORS = (RecursionError, MemoryError)
 not an ``Exception`` (``SystemExit``, ``KeyboardInterrupt``), they are not caught in a handler and disable the bot."""
 
 _MAX_EVENT_AGE = rules.MAX_EVENT_AGE
+_MAX_VELOCITY = rules.MAX_VELOCITY  # the setters' caps: a module global is found faster than rules' attribute
+_MAX_TURN_RATE = rules.MAX_TURN_RATE
 _TRACEBACK_FRAMES = 30
 """Innermost frames kept of a failing bot's traceback (a runaway recursion has thousands)."""
 _getcurrent = greenlet.getcurrent
@@ -794,7 +796,7 @@ class AdvancedRobot(Robot):
         if math.isnan(velocity):
             self.out.print(f"You cannot set_max_velocity to: {velocity}")
             return
-        self._commands.max_velocity = min(abs(velocity), rules.MAX_VELOCITY)
+        self._commands.max_velocity = min(abs(velocity), _MAX_VELOCITY)
 
     def set_max_turn_rate(self, degrees: float) -> None:
         """Cap the body's turn rate (0 to 10 degrees per turn)."""
@@ -805,7 +807,7 @@ class AdvancedRobot(Robot):
         if math.isnan(radians):
             self.out.print(f"You cannot set_max_turn_rate to: {radians}")
             return
-        self._commands.max_turn_rate = min(abs(radians), rules.MAX_TURN_RATE)
+        self._commands.max_turn_rate = min(abs(radians), _MAX_TURN_RATE)
 
     def set_stop(self, overwrite: bool = False) -> None:
         """Stop at the next execute, remembering what was left."""
@@ -1140,10 +1142,12 @@ class BotController:
     def think(self, status: RobotStatus, events: Sequence[Event]) -> None:
         """Resume the bot with the new turn's status and events; it runs until its next turn ends."""
         g = self._greenlet
-        if g is None or g.dead:
+        if g is None:  # not started, or its code has ended (``_run_bot`` drops it): no need to ask g.dead
             return
         engine = _getcurrent()
         if engine is not self.engine:  # the engine runs in another greenlet than last turn: the bot returns there
+            if g.dead:  # a greenlet of a thread that has ended
+                return
             self.engine = g.parent = engine
         g.switch(status, events)
 
@@ -1220,5 +1224,7 @@ def _run_bot(link: weakref.ref[BotController], robot: Robot, status: RobotStatus
             controller.failure = traceback.format_exc(limit=-_TRACEBACK_FRAMES)
     finally:
         controller = link()
+        if controller is not None and controller._greenlet is _getcurrent():
+            controller._greenlet = None  # this code has ended: the controller has nothing left to resume
         if controller is not None and robot.out.lines:
             controller.output.extend(f"[{controller.name}] {line}" for line in robot.out.lines)
