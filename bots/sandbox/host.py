@@ -22,6 +22,7 @@ from pathlib import Path
 from arena.battle import MAX_KEPT_HANDLER_ERRORS
 from arena.controller import Commands, RobotHung, RobotKind, RobotStatics
 from arena.events import Bullet, Event, RobotStatus
+from bots.data_files import DATA_QUOTA
 from bots.loader import LOAD_TIME_LIMIT, BotLoadError, split_code_spec
 from bots.sandbox import protocol
 from bots.sandbox.confine import LINUX, Limits
@@ -29,7 +30,6 @@ from bots.sandbox.zygote import ForkedProcess, fork_server
 
 _KINDS = list(RobotKind)
 _libc = ctypes.CDLL(None, use_errno=True)
-_DATA_QUOTA = 1 << 20  # bytes of data files copied in or out of a sandbox
 
 
 @dataclass(frozen=True, slots=True)
@@ -454,12 +454,13 @@ def _reap(process: ForkedProcess, to_child: int, from_child: int, private: Path)
 
 
 def _copy_files(source: Path, target: Path) -> None:
-    """Copy the regular files directly in ``source`` to ``target`` (no links followed, at most 1 MB in all)."""
+    """Copy the regular files directly in ``source`` to ``target``: no links followed, whole files in name order
+    up to the data quota in all (a bot that wrote past the API's quota check keeps no more than an honest one)."""
     try:
         entries = sorted(os.scandir(source), key=lambda e: e.name)
     except OSError:
         return
-    budget = _DATA_QUOTA
+    budget = DATA_QUOTA
     target.mkdir(parents=True, exist_ok=True)
     for entry in entries:
         try:

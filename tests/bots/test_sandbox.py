@@ -10,6 +10,7 @@ import pytest
 
 from arena import BattleSettings
 from bots import create_battle
+from bots.data_files import DATA_QUOTA
 from bots.loader import BotLoadError
 from bots.sandbox import SandboxedBot, SandboxSettings, support
 
@@ -83,6 +84,28 @@ class Snoop(AdvancedRobot):
     assert (data_dir / "Snoop" / "notes.txt").read_text() == "kept", "data files come back after the battle"
     assert not results.faults
 
+
+
+@needs_landlock
+def test_a_bot_that_writes_past_the_api_keeps_no_more_than_its_quota(tmp_path: Path) -> None:
+    # raw writes in its data directory skip the API's quota check; what comes back after the battle is cut to
+    # Robocode's quota (whole files, in name order), so a bot cannot hoard more than an honest one may
+    bots_dir = tmp_path / "bots"
+    bots_dir.mkdir()
+    spec = write_bot(bots_dir, "Hoarder", f"""
+class Hoarder(AdvancedRobot):
+    def run(self):
+        for name in ("a.bin", "b.bin", "c.bin"):
+            with open(self.get_data_directory() / name, "wb") as f:
+                f.write(bytes(150_000))
+{LOOP}
+""")
+    data_dir = tmp_path / "data"
+    results, _ = play([spec, "SittingDuck"], data_dir=data_dir)
+    kept = sorted(p.name for p in (data_dir / "Hoarder").iterdir())
+    assert kept == ["a.bin"], kept
+    assert sum(p.stat().st_size for p in (data_dir / "Hoarder").iterdir()) <= DATA_QUOTA
+    assert not results.faults
 
 @needs_seccomp
 def test_a_bot_cannot_use_the_network_start_processes_or_signal_others(tmp_path: Path) -> None:
