@@ -6,10 +6,13 @@ from arena.controller cimport Commands
 from envs cimport macro
 
 cdef class Pilot:
-    cdef public object brain, settings, tracked_pair, visited, stats, enemy, action, state, last_status
+    cdef public object brain, tracked_pair, visited, stats, enemy, action, state, last_status
     cdef public bint learn, explore, finished
     cdef public double pending_reward, energy_gap, _width, _height
     cdef public int turns_held
+    cdef readonly object _settings
+    cdef readonly macro.Gun _gun
+    cdef readonly int _turns_per_action
 
     cdef _reset(self)
     cpdef turn(self, status, events)

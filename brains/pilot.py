@@ -128,6 +128,17 @@ class Pilot:
         self._width = self._height = 1.0
         self._reset()
 
+    @property
+    def settings(self) -> PilotSettings:
+        """How the pilot plays; setting it also reads its gun rule into :attr:`_gun`."""
+        return self._settings
+
+    @settings.setter
+    def settings(self, settings: PilotSettings) -> None:
+        self._settings = settings
+        self._gun = macro.Gun(settings.fire)
+        self._turns_per_action = settings.turns_per_action
+
     def _reset(self) -> None:
         self.enemy: macro.EnemyTrack | None = None
         self.action: int | None = None
@@ -158,12 +169,12 @@ class Pilot:
         if enemy is None:
             return _SPIN
         self.turns_held += 1
-        if self.action is None or self.turns_held >= self.settings.turns_per_action:
+        if self.action is None or self.turns_held >= self._turns_per_action:
             self._decide(self._observe(status, enemy))
         assert self.action is not None
-        return macro.orders(self.action, status.x, status.y, status.heading_radians,
-                            status.gun_heading_radians, status.radar_heading_radians, status.gun_heat,
-                            status.energy, enemy, status.time, self._width, self._height, self.settings.fire)
+        return self._gun.orders(self.action, status.x, status.y, status.heading_radians,
+                                status.gun_heading_radians, status.radar_heading_radians, status.gun_heat,
+                                status.energy, enemy, status.time, self._width, self._height)
 
     def finish_round(self, events: Sequence[Event]) -> None:
         """The round is over for the pilot: count the last events and learn from the last transition."""

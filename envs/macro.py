@@ -100,6 +100,7 @@ class Orders(NamedTuple):
 
 AIMS = ("head-on", "linear", "circular")
 """The gun's aiming methods (:attr:`FireRule.aim`)."""
+_AIM_CODES = {"head-on": 0, "linear": 1, "circular": 2}
 
 
 @dataclass(frozen=True, slots=True)
@@ -165,11 +166,16 @@ def bearing_to(x: float, y: float, target_x: float, target_y: float) -> float:
     return rules.normal_absolute_angle_float(math.atan2(target_x - x, target_y - y))
 
 
+def _heading_error(action: int, x: float, y: float, heading: float, target_x: float, target_y: float) -> float:
+    """The body turn to ``action``'s heading the short way, before :func:`steer` decides to drive backwards."""
+    desired = bearing_to(x, y, target_x, target_y) + _HEADING_OFFSET[action]
+    return rules.normal_relative_angle_float(desired - heading)
+
+
 def steer(action: int, x: float, y: float, heading: float, target_x: float,
           target_y: float) -> tuple[float, float]:
     """Body turn (radians, right positive) and distance (px, negative: backwards) for a turn of ``action``."""
-    desired = bearing_to(x, y, target_x, target_y) + _HEADING_OFFSET[action]
-    turn = rules.normal_relative_angle_float(desired - heading)
+    turn = _heading_error(action, x, y, heading, target_x, target_y)
     if abs(turn) > _HALF_PI:
         return rules.normal_relative_angle_float(turn + _PI), -MOVE_DISTANCE
     return turn, MOVE_DISTANCE
@@ -177,9 +183,17 @@ def steer(action: int, x: float, y: float, heading: float, target_x: float,
 
 def radar_turn(x: float, y: float, radar_heading: float, enemy: EnemyTrack | None, time: int) -> float:
     """Radar turn for this turn: twice the offset to a scan from the last turn (a lock), else a full spin."""
-    if enemy is None or time - enemy.time > 1:
+    if enemy is None:
         return _TWO_PI
-    offset = rules.normal_relative_angle_float(bearing_to(x, y, enemy.x, enemy.y) - radar_heading)
+    return _radar_at(x, y, radar_heading, enemy.x, enemy.y, enemy.time, time)
+
+
+def _radar_at(x: float, y: float, radar_heading: float, enemy_x: float, enemy_y: float, scan_time: int,
+              time: int) -> float:
+    """:func:`radar_turn` for an enemy scanned at ``(enemy_x, enemy_y)`` on turn ``scan_time``."""
+    if time - scan_time > 1:
+        return _TWO_PI
+    offset = rules.normal_relative_angle_float(bearing_to(x, y, enemy_x, enemy_y) - radar_heading)
     return 2.0 * offset if offset != 0 else 0.1
 
 
@@ -194,12 +208,16 @@ def aim(x: float, y: float, enemy: EnemyTrack, power: float, time: int, width: f
         return bearing_to(x, y, enemy.x, enemy.y)
     if method != "linear" and method != "circular":
         raise ValueError(f"the gun aims {', '.join(AIMS)}, not {method!r}")
+    return _lead(x, y, enemy.x, enemy.y, enemy.heading, enemy.velocity,
+                 enemy.turn_rate if method == "circular" else 0.0, enemy.time, power, time, width, height)
+
+
+def _lead(x: float, y: float, px: float, py: float, heading: float, velocity: float, turn_rate: float,
+          scan_time: int, power: float, time: int, width: float, height: float) -> float:
+    """:func:`aim`'s prediction from a scan at ``(px, py)`` on turn ``scan_time`` (``turn_rate`` 0: linear)."""
     speed = rules.bullet_speed(max(power, _MIN_POWER))
-    px, py, heading = enemy.x, enemy.y, enemy.heading
-    velocity = enemy.velocity
-    turn_rate = enemy.turn_rate if method == "circular" else 0.0
     low_x, high_x, low_y, high_y = _HALF, width - _HALF, _HALF, height - _HALF
-    catch_up = time - enemy.time  # turns from the scan to now, then the bullet's flight
+    catch_up = time - scan_time  # turns from the scan to now, then the bullet's flight
     flight = 0
     while True:
         if catch_up > 0:
@@ -225,7 +243,12 @@ def aim(x: float, y: float, enemy: EnemyTrack, power: float, time: int, width: f
 def on_target(x: float, y: float, gun_heading: float, aim_heading: float, enemy: EnemyTrack,
               tolerance: float) -> bool:
     """Whether a bullet along ``gun_heading`` is close enough to ``aim_heading`` to fire."""
-    distance = max(hypot(enemy.x - x, enemy.y - y), 1.0)
+    return _on_target_at(gun_heading, aim_heading, hypot(enemy.x - x, enemy.y - y), tolerance)
+
+
+def _on_target_at(gun_heading: float, aim_heading: float, distance: float, tolerance: float) -> bool:
+    """:func:`on_target` for an enemy ``distance`` px away."""
+    distance = max(distance, 1.0)
     allowed = tolerance * math.atan(_SIZE / distance)
     return abs(rules.normal_relative_angle_float(aim_heading - gun_heading)) <= allowed
 
@@ -240,13 +263,51 @@ def orders(action: int, x: float, y: float, heading: float, gun_heading: float, 
     if enemy is None:
         body_turn, distance = steer(action, x, y, heading, width / 2, height / 2)
         return _new_tuple(Orders, (distance, body_turn, 0.0, _TWO_PI, None))
-    body_turn, distance = steer(action, x, y, heading, enemy.x, enemy.y)
-    power = rule.power(hypot(enemy.x - x, enemy.y - y), energy)
-    gun_target = aim(x, y, enemy, power, time, width, height, rule.aim)
-    fire = (power > 0 and gun_heat == 0 and time - enemy.time <= rule.max_scan_age
-            and on_target(x, y, gun_heading, gun_target, enemy, rule.aim_tolerance))
-    return _new_tuple(Orders, (distance, body_turn, rules.normal_relative_angle_float(gun_target - gun_heading),
-                               radar_turn(x, y, radar_heading, enemy, time), power if fire else None))
+    return Gun(rule).orders(action, x, y, heading, gun_heading, radar_heading, gun_heat, energy, enemy, time,
+                            width, height)
+
+
+class Gun:
+    """A :class:`FireRule` read into plain numbers once, and :func:`orders` for a seen enemy by it: a pilot
+    keeps one for its rule rather than reading the rule's fields every turn."""
+
+    def __init__(self, rule: FireRule) -> None:
+        self.rule = rule
+        self.aim_code = _AIM_CODES[rule.aim]
+        """Index of the aiming method in :data:`AIMS`."""
+        self.fixed = rule.fixed_power is not None
+        self.fixed_power = rule.fixed_power if rule.fixed_power is not None else 0.0
+        self.near_distance, self.near_power, self.far_power = rule.near_distance, rule.near_power, rule.far_power
+        self.reserve_energy, self.aim_tolerance, self.max_scan_age = (rule.reserve_energy, rule.aim_tolerance,
+                                                                      rule.max_scan_age)
+
+    def orders(self, action: int, x: float, y: float, heading: float, gun_heading: float, radar_heading: float,
+               gun_heat: float, energy: float, enemy: EnemyTrack, time: int, width: float, height: float) -> Orders:
+        """:func:`orders` with this rule for a seen ``enemy`` (each of its fields read once)."""
+        enemy_x, enemy_y, scan_time = enemy[0], enemy[1], enemy[5]
+        turn = _heading_error(action, x, y, heading, enemy_x, enemy_y)
+        if abs(turn) > _HALF_PI:  # steer's rule, without its tuple
+            body_turn, distance = rules.normal_relative_angle_float(turn + _PI), -MOVE_DISTANCE
+        else:
+            body_turn, distance = turn, MOVE_DISTANCE
+        # FireRule.power, on the numbers read from the rule
+        gap = hypot(enemy_x - x, enemy_y - y)
+        power = self.fixed_power if self.fixed else self.near_power if gap <= self.near_distance else self.far_power
+        power = min(power, energy - self.reserve_energy)
+        if not power >= _MIN_POWER:
+            power = 0.0
+        if self.aim_code == 0:
+            gun_target = bearing_to(x, y, enemy_x, enemy_y)
+        else:
+            turn_rate = enemy[6] if self.aim_code == 2 else 0.0
+            gun_target = _lead(x, y, enemy_x, enemy_y, enemy[2], enemy[3], turn_rate, scan_time, power, time, width,
+                               height)
+        fire = (power > 0 and gun_heat == 0 and time - scan_time <= self.max_scan_age
+                and _on_target_at(gun_heading, gun_target, gap, self.aim_tolerance))
+        return _new_tuple(Orders, (distance, body_turn,
+                                   rules.normal_relative_angle_float(gun_target - gun_heading),
+                                   _radar_at(x, y, radar_heading, enemy_x, enemy_y, scan_time, time),
+                                   power if fire else None))
 
 
 def study_state(x: float, y: float, enemy_x: float, enemy_y: float, width: float,
