@@ -199,6 +199,8 @@ _NUMPY_ACTIVATIONS = {
 
 _ALIGN = 16
 """Floats per 64 bytes: where each tensor's view into :attr:`NumpyTwin.parameters` starts."""
+_FLOAT64 = np.dtype(np.float64)
+"""The raw states' dtype: :meth:`QNetworkBrain._encode_state` keeps the encodings of such states only."""
 
 
 class NumpyTwin:
@@ -533,6 +535,8 @@ class QNetworkBrain:
         """:meth:`StateLayout.scaled`'s offsets and bin widths, kept: the network encodes states every decision."""
         self._scales = tuple((f.low, f.width) for f in layout.features)
         """The same as Python floats, for :meth:`encode` of one state (the same float64 arithmetic)."""
+        self._encoded: tuple = (b"", None, b"", None)
+        """The last two states :meth:`_encode_state` encoded, by their bytes, and their encodings."""
         twin = KernelTwin if KernelTwin.supports(self.settings) else NumpyTwin
         self.twin = twin(self.net, self.settings.activation) if twin.supports(self.settings) else None
         """The twin that plays and learns online: :class:`KernelTwin` for one hidden layer, :class:`NumpyTwin` for
@@ -560,6 +564,22 @@ class QNetworkBrain:
             states = self._centres[[self.layout.index(s) for s in states]]
         return ((states - self._low) / self._width).astype(np.float32)  # StateLayout.scaled, its arrays kept
 
+    def _encode_state(self, state: np.ndarray) -> np.ndarray:
+        """:meth:`encode` of one raw state, for callers that only read the result: a decision encodes its new
+        state in :meth:`act` and again in :meth:`learn` with the one before, so the last two are kept, keyed by
+        their bytes (never by identity: a caller may change an array in place)."""
+        if type(state) is not np.ndarray or state.ndim != 1 or state.dtype is not _FLOAT64:
+            return self.encode(state)
+        key = state.tobytes()
+        recent = self._encoded
+        if key == recent[0]:
+            return recent[1]
+        if key == recent[2]:
+            return recent[3]
+        encoded = self.encode(state)
+        self._encoded = (key, encoded, recent[0], recent[1])
+        return encoded
+
     # --- playing and learning ------------------------------------------------------------------------------
     def q_values(self, state: np.ndarray) -> np.ndarray:
         """The network's action values for one raw state."""
@@ -573,13 +593,13 @@ class QNetworkBrain:
         if explore and self.rng.random() < self.epsilon:
             return int(self.rng.integers(self.n_actions))
         if self.twin is not None:  # q_values without its float64 copy: the same argmax
-            return self.twin.best(self.encode(state))
+            return self.twin.best(self._encode_state(state))
         return int(np.argmax(self.q_values(state)))
 
     def learn(self, transition: Transition) -> float:
         """One Q-learning gradient step (on a replay batch if enabled); the TD error of ``transition``."""
         s = self.settings
-        state, next_state = self.encode(transition.state)[0], self.encode(transition.next_state)[0]
+        state, next_state = self._encode_state(transition.state)[0], self._encode_state(transition.next_state)[0]
         if self.replay is not None:
             replay = self.replay
             newest = replay.add(state, transition.action, transition.reward, next_state, transition.done)

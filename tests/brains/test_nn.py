@@ -167,3 +167,15 @@ def test_a_table_and_a_model_given_to_the_wrong_loader_name_the_right_one(tmp_pa
         LookupTableBrain.load(tmp_path / "notes.txt")
     with pytest.raises(BrainFileError, match="it is not a torch file"):
         QNetworkBrain.load(tmp_path / "notes.txt")
+
+
+def test_a_state_changed_in_place_is_encoded_afresh() -> None:
+    """The encodings act and learn reuse are keyed by the state's contents: the same array, changed, is new."""
+    brain = QNetworkBrain(STUDY_LAYOUT, 4, seed=0)
+    state = np.array([0.25, 0.5, 300.0, 1.0])
+    first = brain._encode_state(state).copy()
+    assert np.array_equal(brain._encode_state(state), first)
+    state[2] = 700.0
+    assert np.array_equal(brain._encode_state(state), brain.encode(state))
+    assert not np.array_equal(brain._encode_state(state), first)
+    assert np.array_equal(brain._encode_state(np.array([0.25, 0.5, 300.0, 1.0])), first)

@@ -71,3 +71,25 @@ def test_study_quantisation() -> None:
     indices = {macro.state_index((x / 8 + 0.01, y / 6 + 0.01, d * 250.0 + 1, b * math.pi / 2 + 0.01))
                for x in range(8) for y in range(6) for d in range(4) for b in range(4)}
     assert indices == set(range(768))
+
+
+@pytest.mark.parametrize("rule", [macro.FireRule(), macro.FireRule(aim="linear"), macro.FireRule(aim="circular"),
+                                  macro.FireRule(fixed_power=1.5, aim_tolerance=4.0)])
+def test_a_gun_gives_the_orders_its_parts_give(rule: macro.FireRule) -> None:
+    """Gun.orders (the pilot's) is steer, FireRule.power, aim, on_target and radar_turn, to the last bit."""
+    enemy = macro.track_enemy(EnemyTrack(500.0, 380.0, 1.0, 8.0, 90.0, 8), 400.0, 300.0, 0.3, 0.6, 150.0, 1.2,
+                              -6.0, 80.0, 10)
+    for time, gun_heat, energy, off_target in ((10, 0.0, 50.0, 0.0), (11, 0.0, 2.0, 0.01), (12, 0.0, 0.2, 0.0),
+                                               (13, 1.2, 50.0, 0.0), (10, 0.0, 50.0, 1.6)):
+        power = rule.power(math.hypot(enemy.x - 400.0, enemy.y - 300.0), energy)
+        target = macro.aim(400.0, 300.0, enemy, power, time, 800.0, 600.0, rule.aim)
+        gun_heading = target + off_target
+        fire = (power > 0 and gun_heat == 0 and time - enemy.time <= rule.max_scan_age
+                and macro.on_target(400.0, 300.0, gun_heading, target, enemy, rule.aim_tolerance))
+        body_turn, distance = macro.steer(Action.AWAY, 400.0, 300.0, 0.3, enemy.x, enemy.y)
+        expected = (distance, body_turn, macro.rules.normal_relative_angle_float(target - gun_heading),
+                    macro.radar_turn(400.0, 300.0, 2.0, enemy, time), power if fire else None)
+        assert macro.Gun(rule).orders(Action.AWAY, 400.0, 300.0, 0.3, gun_heading, 2.0, gun_heat, energy, enemy,
+                                      time, 800.0, 600.0) == expected
+        assert macro.orders(Action.AWAY, 400.0, 300.0, 0.3, gun_heading, 2.0, gun_heat, energy, enemy, time,
+                            800.0, 600.0, rule) == expected
