@@ -209,7 +209,7 @@ class Pilot:
             elif kind is DeathEvent:
                 decided = True
         if rewarded:
-            reward = event_reward(self.settings.rewards, events)
+            reward = event_reward(self._settings.rewards, events)
             self.pending_reward += reward
             self.stats.reward += reward
         if decided:
@@ -217,7 +217,7 @@ class Pilot:
 
     def _pay_energy(self, own: float, enemy: float) -> None:
         """The energy reward for the change of the gap since it was last paid."""
-        weight = self.settings.energy_reward
+        weight = self._settings.energy_reward
         if weight:
             gap = own - enemy
             reward = weight * (gap - self.energy_gap)
@@ -308,11 +308,12 @@ class BrainController:
         if orders is None:
             return
         c = self._commands
-        c.body_turn_remaining = orders.body_turn
-        c.distance_remaining = orders.distance
-        c.gun_turn_remaining = orders.gun_turn
-        c.radar_turn_remaining = orders.radar_turn
-        c.fire_power = orders.fire_power
+        # by position (distance, body, gun, radar, power): indexing a tuple is cheaper than its names from C
+        c.distance_remaining = orders[0]
+        c.body_turn_remaining = orders[1]
+        c.gun_turn_remaining = orders[2]
+        c.radar_turn_remaining = orders[3]
+        c.fire_power = orders[4]
 
 
 class BrainBot(AdvancedRobot):

@@ -36,6 +36,8 @@ cdef bint _on_target_at(double gun_heading, double aim_heading, double distance,
 cpdef track_enemy(object previous, double x, double y, double heading, double bearing, double distance,
                   double enemy_heading, double enemy_velocity, double enemy_energy, long long time)
 
+cpdef tuple study_state(double x, double y, double enemy_x, double enemy_y, double width, double height)
+
 cpdef orders(long action, double x, double y, double heading, double gun_heading, double radar_heading,
              double gun_heat, double energy, object enemy, long long time, double width, double height,
              object rule=*)

@@ -155,8 +155,8 @@ def track_enemy(previous: EnemyTrack | None, x: float, y: float, heading: float,
     """The track after a scan seen from ``(x, y)`` with body ``heading`` (``bearing`` relative to it)."""
     absolute = heading + bearing
     turn_rate = 0.0
-    if previous is not None and 0 < time - previous.time <= 3:
-        turn_rate = rules.normal_relative_angle_float(enemy_heading - previous.heading) / (time - previous.time)
+    if previous is not None and 0 < time - previous[5] <= 3:  # previous.time, by position: cheaper from C
+        turn_rate = rules.normal_relative_angle_float(enemy_heading - previous[2]) / (time - previous[5])
     return _new_tuple(EnemyTrack, (x + distance * math.sin(absolute), y + distance * math.cos(absolute),
                                    enemy_heading, enemy_velocity, enemy_energy, time, turn_rate))
 
