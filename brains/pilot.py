@@ -308,12 +308,8 @@ class BrainController:
         if orders is None:
             return
         c = self._commands
-        # by position (distance, body, gun, radar, power): indexing a tuple is cheaper than its names from C
-        c.distance_remaining = orders[0]
-        c.body_turn_remaining = orders[1]
-        c.gun_turn_remaining = orders[2]
-        c.radar_turn_remaining = orders[3]
-        c.fire_power = orders[4]
+        # unpacked, not read by name: from C a tuple subclass iterates cheaper than its fields' descriptors
+        c.distance_remaining, c.body_turn_remaining, c.gun_turn_remaining, c.radar_turn_remaining, c.fire_power = orders
 
 
 class BrainBot(AdvancedRobot):

@@ -49,7 +49,8 @@ cdef class Gun:
     cdef readonly double fixed_power, near_distance, near_power, far_power, reserve_energy, aim_tolerance
     cdef readonly long long max_scan_age
 
-    @cython.locals(enemy_x=cython.double, enemy_y=cython.double, scan_time=cython.longlong, turn=cython.double,
+    @cython.locals(enemy_x=cython.double, enemy_y=cython.double, enemy_heading=cython.double,
+                   enemy_velocity=cython.double, scan_time=cython.longlong, turn=cython.double,
                    body_turn=cython.double, distance=cython.double, gap=cython.double,
                    power=cython.double, turn_rate=cython.double, gun_target=cython.double, fire=cython.bint)
     cpdef orders(self, long action, double x, double y, double heading, double gun_heading, double radar_heading,

@@ -155,8 +155,8 @@ def track_enemy(previous: EnemyTrack | None, x: float, y: float, heading: float,
     """The track after a scan seen from ``(x, y)`` with body ``heading`` (``bearing`` relative to it)."""
     absolute = heading + bearing
     turn_rate = 0.0
-    if previous is not None and 0 < time - previous[5] <= 3:  # previous.time, by position: cheaper from C
-        turn_rate = rules.normal_relative_angle_float(enemy_heading - previous[2]) / (time - previous[5])
+    if previous is not None and 0 < time - previous.time <= 3:
+        turn_rate = rules.normal_relative_angle_float(enemy_heading - previous.heading) / (time - previous.time)
     return _new_tuple(EnemyTrack, (x + distance * math.sin(absolute), y + distance * math.cos(absolute),
                                    enemy_heading, enemy_velocity, enemy_energy, time, turn_rate))
 
@@ -284,7 +284,8 @@ class Gun:
     def orders(self, action: int, x: float, y: float, heading: float, gun_heading: float, radar_heading: float,
                gun_heat: float, energy: float, enemy: EnemyTrack, time: int, width: float, height: float) -> Orders:
         """:func:`orders` with this rule for a seen ``enemy`` (each of its fields read once)."""
-        enemy_x, enemy_y, scan_time = enemy[0], enemy[1], enemy[5]
+        # unpacked, not read by name or position: from C a tuple subclass iterates cheaper than either
+        enemy_x, enemy_y, enemy_heading, enemy_velocity, _, scan_time, turn_rate = enemy
         turn = _heading_error(action, x, y, heading, enemy_x, enemy_y)
         if abs(turn) > _HALF_PI:  # steer's rule, without its tuple
             body_turn, distance = rules.normal_relative_angle_float(turn + _PI), -MOVE_DISTANCE
@@ -299,9 +300,8 @@ class Gun:
         if self.aim_code == 0:
             gun_target = bearing_to(x, y, enemy_x, enemy_y)
         else:
-            turn_rate = enemy[6] if self.aim_code == 2 else 0.0
-            gun_target = _lead(x, y, enemy_x, enemy_y, enemy[2], enemy[3], turn_rate, scan_time, power, time, width,
-                               height)
+            gun_target = _lead(x, y, enemy_x, enemy_y, enemy_heading, enemy_velocity,
+                               turn_rate if self.aim_code == 2 else 0.0, scan_time, power, time, width, height)
         fire = (power > 0 and gun_heat == 0 and time - scan_time <= self.max_scan_age
                 and _on_target_at(gun_heading, gun_target, gap, self.aim_tolerance))
         return _new_tuple(Orders, (distance, body_turn,
