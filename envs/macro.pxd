@@ -43,7 +43,6 @@ cpdef orders(long action, double x, double y, double heading, double gun_heading
              object rule=*)
 
 cdef class Gun:
-    cdef readonly object rule
     cdef readonly int aim_code
     cdef readonly bint fixed
     cdef readonly double fixed_power, near_distance, near_power, far_power, reserve_energy, aim_tolerance

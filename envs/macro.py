@@ -272,7 +272,6 @@ class Gun:
     keeps one for its rule rather than reading the rule's fields every turn."""
 
     def __init__(self, rule: FireRule) -> None:
-        self.rule = rule
         self.aim_code = _AIM_CODES[rule.aim]
         """Index of the aiming method in :data:`AIMS`."""
         self.fixed = rule.fixed_power is not None

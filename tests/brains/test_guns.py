@@ -26,7 +26,7 @@ from bots import AdvancedRobot
 from bots.battle import make_controllers
 from brains.baselines import BASELINES, FIXED, RandomBrain, baseline_brain
 from brains.lut import LookupTableBrain
-from brains.pilot import STUDY_LAYOUT, PilotSettings
+from brains.pilot import STUDY_LAYOUT, Pilot, PilotSettings
 from brains.specs import trained_pilot
 from brains.train import TrainSettings, evaluate, train_lut
 from envs import macro
@@ -312,3 +312,10 @@ def test_a_pilot_saved_before_the_gun_was_a_setting_loads_with_the_circular_gun(
     assert trained_pilot(brain).fire.aim == "circular"
     # and a file without pilot settings at all plays the defaults, the head-on gun
     assert trained_pilot(LookupTableBrain(STUDY_LAYOUT, 4)).fire == macro.FireRule()
+
+
+def test_a_pilot_given_new_settings_flies_by_them() -> None:
+    """The pilot keeps its gun rule and hold time read from its settings: new settings replace them."""
+    pilot = Pilot(LookupTableBrain(STUDY_LAYOUT, 4), PilotSettings())
+    pilot.settings = PilotSettings(turns_per_action=3, fire=macro.FireRule(aim="circular", fixed_power=1.0))
+    assert (pilot._gun.aim_code, pilot._gun.fixed_power, pilot._turns_per_action) == (2, 1.0, 3)
