@@ -48,6 +48,9 @@ cdef class Gun:
     cdef readonly double fixed_power, near_distance, near_power, far_power, reserve_energy, aim_tolerance
     cdef readonly long long max_scan_age
 
+    @cython.locals(power=cython.double)
+    cpdef double power(self, double distance, double energy)
+
     @cython.locals(enemy_x=cython.double, enemy_y=cython.double, enemy_heading=cython.double,
                    enemy_velocity=cython.double, scan_time=cython.longlong, turn=cython.double,
                    body_turn=cython.double, distance=cython.double, gap=cython.double,

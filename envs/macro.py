@@ -135,12 +135,7 @@ class FireRule:
 
     def power(self, distance: float, energy: float) -> float:
         """The bullet power for a shot at ``distance`` with ``energy`` left (0 = do not fire)."""
-        if self.fixed_power is not None:
-            power = self.fixed_power
-        else:
-            power = self.near_power if distance <= self.near_distance else self.far_power
-        power = min(power, energy - self.reserve_energy)
-        return power if power >= rules.MIN_BULLET_POWER else 0.0
+        return Gun(self).power(distance, energy)
 
     def describe(self) -> str:
         """One line for reports: ``head-on, power 3 up to 300 px, else 2``."""
@@ -280,6 +275,13 @@ class Gun:
         self.reserve_energy, self.aim_tolerance, self.max_scan_age = (rule.reserve_energy, rule.aim_tolerance,
                                                                       rule.max_scan_age)
 
+    def power(self, distance: float, energy: float) -> float:
+        """:meth:`FireRule.power`: the bullet power for a shot at ``distance`` with ``energy`` left (0: hold)."""
+        power = self.fixed_power if self.fixed else self.near_power if distance <= self.near_distance \
+            else self.far_power
+        power = min(power, energy - self.reserve_energy)
+        return power if power >= _MIN_POWER else 0.0
+
     def orders(self, action: int, x: float, y: float, heading: float, gun_heading: float, radar_heading: float,
                gun_heat: float, energy: float, enemy: EnemyTrack, time: int, width: float, height: float) -> Orders:
         """:func:`orders` with this rule for a seen ``enemy`` (each of its fields read once)."""
@@ -290,12 +292,8 @@ class Gun:
             body_turn, distance = rules.normal_relative_angle_float(turn + _PI), -MOVE_DISTANCE
         else:
             body_turn, distance = turn, MOVE_DISTANCE
-        # FireRule.power, on the numbers read from the rule
         gap = hypot(enemy_x - x, enemy_y - y)
-        power = self.fixed_power if self.fixed else self.near_power if gap <= self.near_distance else self.far_power
-        power = min(power, energy - self.reserve_energy)
-        if not power >= _MIN_POWER:
-            power = 0.0
+        power = self.power(gap, energy)
         if self.aim_code == 0:
             gun_target = bearing_to(x, y, enemy_x, enemy_y)
         else:
