@@ -12,10 +12,9 @@ from arena cimport rules
 cdef double _HALF_PI, _TWO_PI, _HALF, _SIZE, _PI, _MIN_POWER
 
 cpdef double bearing_to(double x, double y, double target_x, double target_y)
-@cython.locals(desired=cython.double)
-cdef double _heading_error(long action, double x, double y, double heading, double target_x, double target_y)
-@cython.locals(turn=cython.double)
-cpdef tuple steer(long action, double x, double y, double heading, double target_x, double target_y)
+# a C tuple: called from C it returns without building a Python tuple (from Python it returns one)
+@cython.locals(desired=cython.double, turn=cython.double)
+cpdef (double, double) steer(long action, double x, double y, double heading, double target_x, double target_y)
 cpdef double radar_turn(double x, double y, double radar_heading, object enemy, long long time)
 @cython.locals(offset=cython.double)
 cdef double _radar_at(double x, double y, double radar_heading, double enemy_x, double enemy_y,
@@ -23,6 +22,9 @@ cdef double _radar_at(double x, double y, double radar_heading, double enemy_x, 
 
 cpdef double aim(double x, double y, object enemy, double power, long long time, double width, double height,
                  str method=*)
+cdef double _aim_at(int code, double x, double y, double enemy_x, double enemy_y, double enemy_heading,
+                    double enemy_velocity, double turn_rate, long long scan_time, double power, long long time,
+                    double width, double height)
 @cython.locals(speed=cython.double, low_x=cython.double, high_x=cython.double, low_y=cython.double,
                high_y=cython.double, catch_up=cython.longlong, flight=cython.long)
 cdef double _lead(double x, double y, double px, double py, double heading, double velocity, double turn_rate,
@@ -52,7 +54,7 @@ cdef class Gun:
     cpdef double power(self, double distance, double energy)
 
     @cython.locals(enemy_x=cython.double, enemy_y=cython.double, enemy_heading=cython.double,
-                   enemy_velocity=cython.double, scan_time=cython.longlong, turn=cython.double,
+                   enemy_velocity=cython.double, scan_time=cython.longlong,
                    body_turn=cython.double, distance=cython.double, gap=cython.double,
                    power=cython.double, turn_rate=cython.double, gun_target=cython.double, fire=cython.bint)
     cpdef orders(self, long action, double x, double y, double heading, double gun_heading, double radar_heading,

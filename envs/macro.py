@@ -100,7 +100,6 @@ class Orders(NamedTuple):
 
 AIMS = ("head-on", "linear", "circular")
 """The gun's aiming methods (:attr:`FireRule.aim`)."""
-_AIM_CODES = {"head-on": 0, "linear": 1, "circular": 2}
 
 
 @dataclass(frozen=True, slots=True)
@@ -161,16 +160,11 @@ def bearing_to(x: float, y: float, target_x: float, target_y: float) -> float:
     return rules.normal_absolute_angle_float(math.atan2(target_x - x, target_y - y))
 
 
-def _heading_error(action: int, x: float, y: float, heading: float, target_x: float, target_y: float) -> float:
-    """The body turn to ``action``'s heading the short way, before :func:`steer` decides to drive backwards."""
-    desired = bearing_to(x, y, target_x, target_y) + _HEADING_OFFSET[action]
-    return rules.normal_relative_angle_float(desired - heading)
-
-
 def steer(action: int, x: float, y: float, heading: float, target_x: float,
           target_y: float) -> tuple[float, float]:
     """Body turn (radians, right positive) and distance (px, negative: backwards) for a turn of ``action``."""
-    turn = _heading_error(action, x, y, heading, target_x, target_y)
+    desired = bearing_to(x, y, target_x, target_y) + _HEADING_OFFSET[action]
+    turn = rules.normal_relative_angle_float(desired - heading)
     if abs(turn) > _HALF_PI:
         return rules.normal_relative_angle_float(turn + _PI), -MOVE_DISTANCE
     return turn, MOVE_DISTANCE
@@ -199,12 +193,20 @@ def aim(x: float, y: float, enemy: EnemyTrack, power: float, time: int, width: f
     ``head-on`` aims at the scanned position. ``linear`` and ``circular`` predict the target's path from the
     scan (straight on, or turning at its last turn rate), clamped to the field, to where the bullet meets it.
     """
-    if method == "head-on":
-        return bearing_to(x, y, enemy.x, enemy.y)
-    if method != "linear" and method != "circular":
+    if method not in AIMS:
         raise ValueError(f"the gun aims {', '.join(AIMS)}, not {method!r}")
-    return _lead(x, y, enemy.x, enemy.y, enemy.heading, enemy.velocity,
-                 enemy.turn_rate if method == "circular" else 0.0, enemy.time, power, time, width, height)
+    return _aim_at(AIMS.index(method), x, y, enemy.x, enemy.y, enemy.heading, enemy.velocity, enemy.turn_rate,
+                   enemy.time, power, time, width, height)
+
+
+def _aim_at(code: int, x: float, y: float, enemy_x: float, enemy_y: float, enemy_heading: float,
+            enemy_velocity: float, turn_rate: float, scan_time: int, power: float, time: int, width: float,
+            height: float) -> float:
+    """:func:`aim` by ``AIMS[code]``, for a scan at ``(enemy_x, enemy_y)`` on turn ``scan_time``."""
+    if code == 0:
+        return bearing_to(x, y, enemy_x, enemy_y)
+    return _lead(x, y, enemy_x, enemy_y, enemy_heading, enemy_velocity, turn_rate if code == 2 else 0.0, scan_time,
+                 power, time, width, height)
 
 
 def _lead(x: float, y: float, px: float, py: float, heading: float, velocity: float, turn_rate: float,
@@ -267,7 +269,7 @@ class Gun:
     keeps one for its rule rather than reading the rule's fields every turn."""
 
     def __init__(self, rule: FireRule) -> None:
-        self.aim_code = _AIM_CODES[rule.aim]
+        self.aim_code = AIMS.index(rule.aim)
         """Index of the aiming method in :data:`AIMS`."""
         self.fixed = rule.fixed_power is not None
         self.fixed_power = rule.fixed_power if rule.fixed_power is not None else 0.0
@@ -287,18 +289,11 @@ class Gun:
         """:func:`orders` with this rule for a seen ``enemy`` (each of its fields read once)."""
         # unpacked, not read by name or position: from C a tuple subclass iterates cheaper than either
         enemy_x, enemy_y, enemy_heading, enemy_velocity, _, scan_time, turn_rate = enemy
-        turn = _heading_error(action, x, y, heading, enemy_x, enemy_y)
-        if abs(turn) > _HALF_PI:  # steer's rule, without its tuple
-            body_turn, distance = rules.normal_relative_angle_float(turn + _PI), -MOVE_DISTANCE
-        else:
-            body_turn, distance = turn, MOVE_DISTANCE
+        body_turn, distance = steer(action, x, y, heading, enemy_x, enemy_y)
         gap = hypot(enemy_x - x, enemy_y - y)
         power = self.power(gap, energy)
-        if self.aim_code == 0:
-            gun_target = bearing_to(x, y, enemy_x, enemy_y)
-        else:
-            gun_target = _lead(x, y, enemy_x, enemy_y, enemy_heading, enemy_velocity,
-                               turn_rate if self.aim_code == 2 else 0.0, scan_time, power, time, width, height)
+        gun_target = _aim_at(self.aim_code, x, y, enemy_x, enemy_y, enemy_heading, enemy_velocity, turn_rate,
+                             scan_time, power, time, width, height)
         fire = (power > 0 and gun_heat == 0 and time - scan_time <= self.max_scan_age
                 and _on_target_at(gun_heading, gun_target, gap, self.aim_tolerance))
         return _new_tuple(Orders, (distance, body_turn,
