@@ -15,6 +15,32 @@ from typing import Protocol, runtime_checkable
 
 import numpy as np
 
+_NOTHING = object()
+
+
+class LastTwo:
+    """The last two keys a memo was given and their values, for what one decision asks for more than once. Keys
+    are compared by value, so an argument changed in place is never served a stale answer."""
+
+    __slots__ = ("_entry",)
+
+    def __init__(self) -> None:
+        self._entry: tuple = (_NOTHING, None, _NOTHING, None)
+
+    def get(self, key: object) -> object:
+        """The value kept for ``key``, or None."""
+        entry = self._entry  # one read here, one write in keep: threads sharing a memo see whole entries
+        if key == entry[0]:
+            return entry[1]
+        if key == entry[2]:
+            return entry[3]
+        return None
+
+    def keep(self, key: object, value: object) -> None:
+        """Remember ``value`` for ``key``, forgetting the older of the two kept."""
+        entry = self._entry
+        self._entry = (key, value, entry[0], entry[1])
+
 
 class BrainFileError(ValueError):
     """A saved table or model that cannot be loaded: missing, of the wrong kind, or of the wrong layout."""
@@ -52,13 +78,13 @@ class StateLayout:
     """The features in the order of the raw state vector."""
     _bins: tuple[tuple[float, int, float], ...] = field(init=False, repr=False, compare=False)
     """(low, levels, high - low) per feature, for :meth:`index` (several times per decision)."""
-    _recent: list[tuple] = field(init=False, repr=False, compare=False)
-    """The last two states :meth:`index` placed and their rows, ``[(values, row, values, row)]``: a decision
-    asks for the row of the same state up to four times (act, learn twice, the pilot's visit count)."""
+    _rows: LastTwo = field(init=False, repr=False, compare=False)
+    """The rows of the last two states :meth:`index` placed: a decision asks for the row of the same state up to
+    four times (act, learn twice, the pilot's visit count)."""
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "_bins", tuple((f.low, f.levels, f.high - f.low) for f in self.features))
-        object.__setattr__(self, "_recent", [((), -1, (), -1)])
+        object.__setattr__(self, "_rows", LastTwo())
 
     @property
     def shape(self) -> tuple[int, ...]:
@@ -78,16 +104,14 @@ class StateLayout:
     def index(self, state: np.ndarray) -> int:
         """The flat table row of one raw state (C order over :attr:`shape`)."""
         values = state.tolist() if isinstance(state, np.ndarray) else list(state)  # Python floats: faster arithmetic
-        recent = self._recent[0]  # one read, one write: threads sharing a layout see whole entries
-        if values == recent[0]:
-            return recent[1]
-        if values == recent[2]:
-            return recent[3]
+        row = self._rows.get(values)
+        if row is not None:
+            return row
         row = 0
         for (low, levels, span), value in zip(self._bins, values, strict=True):
             level = int((value - low) * levels / span)
             row = row * levels + (0 if level < 0 else levels - 1 if level >= levels else level)
-        self._recent[0] = (values, row, recent[0], recent[1])
+        self._rows.keep(values, row)
         return row
 
     def scaled(self, states: np.ndarray) -> np.ndarray:

@@ -31,7 +31,7 @@ import numpy as np
 import torch
 from torch import nn
 
-from brains.base import BrainFileError, StateLayout, Transition, check_layout, wrong_kind
+from brains.base import BrainFileError, LastTwo, StateLayout, Transition, check_layout, wrong_kind
 
 FORMAT = "tankarena-nn-1"
 """The format tag written into every model file."""
@@ -535,8 +535,8 @@ class QNetworkBrain:
         """:meth:`StateLayout.scaled`'s offsets and bin widths, kept: the network encodes states every decision."""
         self._scales = tuple((f.low, f.width) for f in layout.features)
         """The same as Python floats, for :meth:`encode` of one state (the same float64 arithmetic)."""
-        self._encoded: tuple = (b"", None, b"", None)
-        """The last two states :meth:`_encode_state` encoded, by their bytes, and their encodings."""
+        self._encoded = LastTwo()
+        """The encodings of the last two states :meth:`_encode_state` encoded, by their bytes."""
         twin = KernelTwin if KernelTwin.supports(self.settings) else NumpyTwin
         self.twin = twin(self.net, self.settings.activation) if twin.supports(self.settings) else None
         """The twin that plays and learns online: :class:`KernelTwin` for one hidden layer, :class:`NumpyTwin` for
@@ -571,13 +571,10 @@ class QNetworkBrain:
         if type(state) is not np.ndarray or state.ndim != 1 or state.dtype is not _FLOAT64:
             return self.encode(state)
         key = state.tobytes()
-        recent = self._encoded
-        if key == recent[0]:
-            return recent[1]
-        if key == recent[2]:
-            return recent[3]
-        encoded = self.encode(state)
-        self._encoded = (key, encoded, recent[0], recent[1])
+        encoded = self._encoded.get(key)
+        if encoded is None:
+            encoded = self.encode(state)
+            self._encoded.keep(key, encoded)
         return encoded
 
     # --- playing and learning ------------------------------------------------------------------------------
