@@ -31,7 +31,7 @@ import queue
 import time
 from collections.abc import Callable
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass, field, replace
 from multiprocessing.managers import SyncManager
 from pathlib import Path
 from typing import TYPE_CHECKING
@@ -158,7 +158,8 @@ class Job:
     rounds: int = 0
     """Rounds the job plays (for the progress bar)."""
     priority: int = 0
-    """Higher starts first among ready jobs (the longest remaining chain)."""
+    """Higher starts first among ready jobs: the rounds of the longest chain of jobs this one starts (itself
+    and what waits on it), set by :func:`plan`."""
 
 
 def sample_opponents() -> list[str]:
@@ -176,24 +177,41 @@ def plan(config: StudyConfig) -> list[Job]:
     learners = 5 if config.nn_rounds else 2  # LUT (last, best), NN pretrained, NN refined (last, best)
     jobs = []
     for seed in config.seeds:
-        jobs.append(Job(f"lut-{seed}", "lut", seed, rounds=config.lut_rounds + checks(config.lut_rounds),
-                        priority=3))
+        jobs.append(Job(f"lut-{seed}", "lut", seed, rounds=config.lut_rounds + checks(config.lut_rounds)))
         last = f"lut-{seed}"
         if config.nn_rounds:
             jobs.append(Job(f"nn-{seed}", "nn", seed, after=(last,),
-                            rounds=config.nn_rounds + checks(config.nn_rounds), priority=4))
+                            rounds=config.nn_rounds + checks(config.nn_rounds)))
             last = f"nn-{seed}"
         jobs.append(Job(f"eval-{seed}", "eval", seed, after=(last,),
-                        rounds=learners * (config.final_rounds + general), priority=2))
+                        rounds=learners * (config.final_rounds + general)))
     for seed in config.seed_reward_seeds:
         jobs.append(Job(f"lut-seed-rewards-{seed}", "lut", seed, "seed-rewards",
-                        rounds=config.seed_reward_rounds + checks(config.seed_reward_rounds), priority=1))
+                        rounds=config.seed_reward_rounds + checks(config.seed_reward_rounds)))
         jobs.append(Job(f"eval-seed-rewards-{seed}", "eval", seed, "seed-rewards",
-                        after=(f"lut-seed-rewards-{seed}",), rounds=config.final_rounds + general, priority=1))
+                        after=(f"lut-seed-rewards-{seed}",), rounds=config.final_rounds + general))
     extra = config.final_rounds if config.seed_reward_seeds else 0
     for name in BASELINES:
         jobs.append(Job(f"baseline-{name}", "baseline", baseline=name, rounds=config.final_rounds + general + extra))
-    return jobs
+    return _by_longest_chain(jobs)
+
+
+def _by_longest_chain(jobs: list[Job]) -> list[Job]:
+    """``jobs`` with each one's priority set to the rounds of the longest chain it starts (critical-path list
+    scheduling): the five tables go first, in pairs, and the short jobs fill the cores at the end, rather than
+    one network refining alone on one core while the other waits."""
+    waiting_on: dict[str, list[Job]] = {job.name: [] for job in jobs}
+    for job in jobs:
+        for name in job.after:
+            waiting_on[name].append(job)
+    chains: dict[str, int] = {}
+
+    def chain(job: Job) -> int:
+        if job.name not in chains:
+            chains[job.name] = job.rounds + max((chain(j) for j in waiting_on[job.name]), default=0)
+        return chains[job.name]
+
+    return [replace(job, priority=chain(job)) for job in jobs]
 
 
 # --- the jobs, run in worker processes ------------------------------------------------------------------------

@@ -71,6 +71,15 @@ def test_a_finished_study_resumes_without_work_and_refuses_other_settings(tiny_s
         run_study(StudyConfig(**{**TINY.to_dict(), "lut_rounds": 60}), out)
 
 
+def test_the_longest_chains_start_first_so_no_network_refines_alone_at_the_end() -> None:
+    jobs = plan(StudyConfig())  # the seed-scale study
+    by_name = {job.name: job for job in jobs}
+    for job in jobs:  # a job outranks everything that waits on it
+        assert all(by_name[name].priority > job.priority for name in job.after)
+    first = sorted(jobs, key=lambda j: -j.priority)
+    assert [j.kind for j in first[:10]] == ["lut"] * 5 + ["nn"] * 5  # every table before any network
+
+
 def test_a_job_gives_the_same_result_in_any_process(tiny_study, tmp_path) -> None:
     out, run = tiny_study
     job = next(j for j in plan(TINY) if j.name == "lut-2")
