@@ -155,16 +155,38 @@ def init_weights(net: nn.Module, generator: torch.Generator) -> None:
 
 
 class ReplayBuffer:
-    """A ring buffer of transitions (encoded states), sampled uniformly."""
+    """A ring buffer of transitions (encoded states), sampled uniformly.
+
+    :attr:`ring` (a :class:`brains.qkernel.Ring`) holds ``size`` and ``position`` and views the same arrays, so that
+    :class:`KernelTwin` stores and samples transitions in compiled code (:meth:`KernelTwin.learn_transition`)."""
 
     def __init__(self, capacity: int, state_inputs: int) -> None:
+        from brains.qkernel import Ring
+
         self.states = np.zeros((capacity, state_inputs), dtype=np.float32)
         self.next_states = np.zeros((capacity, state_inputs), dtype=np.float32)
         self.actions = np.zeros(capacity, dtype=np.int64)
         self.rewards = np.zeros(capacity, dtype=np.float32)
         self.dones = np.zeros(capacity, dtype=np.float32)
-        self.size = 0
-        self.position = 0
+        self.ring = Ring(self.states, self.next_states, self.actions, self.rewards, self.dones)
+
+    @property
+    def size(self) -> int:
+        """Transitions held."""
+        return self.ring.size
+
+    @size.setter
+    def size(self, value: int) -> None:
+        self.ring.size = value
+
+    @property
+    def position(self) -> int:
+        """The slot the next transition goes to."""
+        return self.ring.position
+
+    @position.setter
+    def position(self, value: int) -> None:
+        self.ring.position = value
 
     def add(self, state: np.ndarray, action: int, reward: float, next_state: np.ndarray, done: bool) -> int:
         """Store one transition; returns its slot."""
@@ -375,19 +397,21 @@ class KernelTwin(NumpyTwin):
     and stored in float32, so the compiled and the pure-Python builds agree to the last bit.
 
     Its weights live in ``array('f')`` buffers that numpy views share (:attr:`parameters`, :attr:`weights`), so
-    torch, the fingerprints and the kernel all see the same floats.
+    torch, the fingerprints and the kernel all see the same floats. A :class:`brains.qkernel.Online` holds them with
+    every scratch buffer, so that a decision's update (:meth:`learn_transition`) and action (:meth:`best_state`) are
+    one call each into compiled code; ``scales`` (``(low, width)`` per feature, as
+    :meth:`QNetworkBrain.encode`'s) encode raw states there.
     """
 
-    def __init__(self, net: QNetwork, activation: str) -> None:
+    def __init__(self, net: QNetwork, activation: str, scales: tuple[tuple[float, float], ...] = ()) -> None:
         from brains import qkernel
 
         self._kernel = qkernel
         self._pure = not getattr(qkernel, "__file__", "").endswith((".so", ".pyd"))
         """Pure-Python build: the kernel reads Python lists (indexing numpy arrays element by element is slow)."""
         self.kind = qkernel.ACTIVATION_KINDS[activation]
+        self._scales = scales
         super().__init__(net, activation)
-        self.code_width = 0 if self.codes is None else self.codes.shape[1]
-        self._codes = array("d", [] if self.codes is None else self.codes.astype(np.float64).ravel().tolist())
 
     @staticmethod
     def supports(settings: NetSettings) -> bool:
@@ -396,6 +420,8 @@ class KernelTwin(NumpyTwin):
     def pull(self, net: QNetwork) -> None:
         self._params = None  # NumpyTwin.pull's own sync_target must not copy the old buffer
         super().pull(net)
+        self.code_width = 0 if self.codes is None else self.codes.shape[1]
+        self._codes = array("d", [] if self.codes is None else self.codes.astype(np.float64).ravel().tolist())
         # the same layout in array('f') buffers, numpy views on them (pull may change the network's size)
         self._params = array("f", bytes(4 * self.parameters.size))
         flat = np.frombuffer(self._params, dtype=np.float32)
@@ -405,29 +431,23 @@ class KernelTwin(NumpyTwin):
         self._velocity = array("f", bytes(4 * flat.size))
         self._velocity_view = np.frombuffer(self._velocity, dtype=np.float32)
         self._gradient = array("d", bytes(8 * flat.size))
-        self._first = True
         self.hidden_units = self.weights[0].shape[0]
         self.features = self.weights[0].shape[1] - (0 if self.codes is None else self.codes.shape[1])
         self._head = 0 if self.codes is not None else 1
-        self._batch = -1  # no batch scratch yet (:meth:`_scratch`)
-        self._one = array("d", bytes(8 * self.n_actions))
-        """One state's action values: :meth:`best`'s scratch."""
         self._hidden = array("d", bytes(8 * (2 + self.n_actions) * self.hidden_units))
         """:meth:`values`' scratch."""
-        self._rounded = array("f", bytes(4))
+        self._one = array("d", bytes(8 * self.n_actions))
+        """One state's action values: :meth:`best`'s scratch."""
+        o = self._offsets
+        scales = self._scales if len(self._scales) == self.features else ((0.0, 1.0),) * self.features
+        self._online = self._kernel.Online(
+            self._params, self._velocity, self._gradient, self._codes, o[0], o[1], o[2], o[3], self.features,
+            self.hidden_units, self.n_actions, self.code_width, self._head, self.kind, [low for low, _ in scales],
+            [width for _, width in scales])
+        """The weights, momentum and scratch as compiled code holds them; :meth:`learn` and the rest call it."""
         self.sync_target()
-
-    def _scratch(self, n: int) -> None:
-        """The scratch of a batch of ``n`` (kept from the last batch of that size: a replay batch is always full)."""
-        if n == self._batch:
-            return
-        self._batch = n
-        f, h = self.features, self.hidden_units
-        self._rows_scratch, self._next_scratch = array("d", bytes(8 * n * f)), array("d", bytes(8 * n * f))
-        self._chosen, self._goals = array("l", bytes(8 * n)), array("d", bytes(8 * n))
-        self._out = array("d", bytes(8 * n * self.n_actions))
-        self._batch_hidden = array("d", bytes(8 * (n + self.n_actions + 2) * h))
-        self._tops, self._misses = array("d", bytes(8 * n)), array("l", bytes(8 * n))
+        if self.anchor is not None:
+            self._online.set_anchor(self._anchor)
 
     def sync_target(self) -> None:
         if getattr(self, "_params", None) is None:  # NumpyTwin.pull's own call, before the buffers exist
@@ -435,10 +455,7 @@ class KernelTwin(NumpyTwin):
             return
         self._target = array("f", self._params)
         self.target = self._views(np.frombuffer(self._target, dtype=np.float32))
-        self._cached = array("B")
-        """Per replay slot, whether :attr:`_cache_tops` holds the target's max Q of the next state in
-        :attr:`_cache_rows` (:meth:`learn`); emptied here, as the target changes."""
-        self._cache_rows = self._cache_tops = None
+        self._online.set_target(self._target)  # which forgets its cache of the target's values
 
     def _views(self, flat: np.ndarray) -> tuple[list[np.ndarray], list[np.ndarray]]:
         """Every weight and bias as a view into ``flat``, a buffer laid out as :attr:`parameters`."""
@@ -449,6 +466,7 @@ class KernelTwin(NumpyTwin):
     def set_anchor(self, net: QNetwork | None = None) -> None:
         super().set_anchor(net)
         self._anchor = array("f", self.anchor.tobytes())
+        self._online.set_anchor(self._anchor)
 
     def _rows(self, states: np.ndarray) -> tuple[object, int]:
         rows = np.ascontiguousarray(states, dtype=np.float64).reshape(len(states), -1)
@@ -472,29 +490,32 @@ class KernelTwin(NumpyTwin):
                                  self.n_actions, self._codes, self.code_width, self._head, self.kind, self._hidden,
                                  self._one)
 
+    def best_state(self, state: np.ndarray) -> int:
+        """:meth:`best` of one raw state (float64, one value per feature), encoded with ``scales``."""
+        return self._online.best_state(state)
+
     def learn(self, states: np.ndarray, next_states: np.ndarray, actions: np.ndarray, rewards: np.ndarray,
               dones: np.ndarray, slots: np.ndarray, target: bool, discount: float, learning_rate: float,
               momentum: float, anchor: float = 0.0) -> float:
         # one kernel call reads the batch from the buffers, bootstraps the targets and steps (memoryviews: Python
         # floats in the pure-Python build, C buffers in the compiled one)
-        n = len(slots)
-        strength = self._strength(anchor)
-        self._scratch(n)
-        if target and len(self._cached) != len(actions):
-            self._cached = array("B", bytes(len(actions)))
-            self._cache_rows = array("f", bytes(4 * len(actions) * self.features))
-            self._cache_tops = array("d", bytes(8 * len(actions)))
-        o = self._offsets
-        error = self._kernel.learn(
-            self._params, self._target if target else self._params, self._velocity, self._gradient,
-            self._anchor if strength else self._params, strength, o[0], o[1], o[2], o[3], len(self._params),
+        error = self._online.learn_slots(
             memoryview(states.reshape(-1)), memoryview(next_states.reshape(-1)), memoryview(actions),
-            memoryview(rewards), memoryview(dones), memoryview(slots), n, self.features, self.hidden_units,
-            self.n_actions, self._codes, self.code_width, self._head, self.kind, float(np.float32(discount)),
-            float(learning_rate), float(momentum), self._first, self._rows_scratch, self._next_scratch,
-            self._chosen, self._goals, self._rounded, self._out, self._batch_hidden, self._tops, self._misses,
-            self._cached if target else None, self._cache_rows, self._cache_tops)
-        self._first = False
+            memoryview(rewards), memoryview(dones), memoryview(slots), len(slots), len(actions), target,
+            float(discount), float(learning_rate), float(momentum), self._strength(anchor))
+        self.velocity = self._velocity_view
+        return error
+
+    def learn_transition(self, ring: object, transition: Transition, rng: np.random.Generator | None, count: int,
+                         target: bool, discount: float, learning_rate: float, momentum: float,
+                         anchor: float = 0.0) -> float:
+        """:meth:`learn` of one transition of raw states (float64, one value per feature, encoded with
+        ``scales``): stored in ``ring`` (a :class:`brains.qkernel.Ring`, a :class:`ReplayBuffer`'s), then a step on
+        it and ``count - 1`` slots drawn by ``rng`` as :meth:`ReplayBuffer.sample` draws them (no ``rng``: on it
+        alone). The same numbers as :meth:`ReplayBuffer.add`, :meth:`ReplayBuffer.sample` and :meth:`learn`."""
+        error = self._online.learn_ring(ring, transition.state, transition.action, transition.reward,
+                                        transition.next_state, transition.done, rng, count, target, discount,
+                                        learning_rate, momentum, self._strength(anchor))
         self.velocity = self._velocity_view
         return error
 
@@ -536,9 +557,14 @@ class QNetworkBrain:
         self._scales = tuple((f.low, f.width) for f in layout.features)
         """The same as Python floats, for :meth:`encode` of one state (the same float64 arithmetic)."""
         self._encoded = LastTwo()
+        self._state_shape = (len(layout.features),)
+        self._ring = ReplayBuffer(1, len(layout.features)).ring
+        """Without replay, where :meth:`learn` stores the one transition it learns from (:class:`KernelTwin`)."""
         """The encodings of the last two states :meth:`_encode_state` encoded, by their bytes."""
-        twin = KernelTwin if KernelTwin.supports(self.settings) else NumpyTwin
-        self.twin = twin(self.net, self.settings.activation) if twin.supports(self.settings) else None
+        if KernelTwin.supports(self.settings):
+            self.twin = KernelTwin(self.net, self.settings.activation, self._scales)
+        else:
+            self.twin = NumpyTwin(self.net, self.settings.activation) if NumpyTwin.supports(self.settings) else None
         """The twin that plays and learns online: :class:`KernelTwin` for one hidden layer, :class:`NumpyTwin` for
         more (None: torch does, for Adam and ``net-per-action``)."""
         self.anchor_weights: list[torch.Tensor] | None = None
@@ -589,13 +615,33 @@ class QNetworkBrain:
         """Greedy action, or epsilon-greedy when ``explore``."""
         if explore and self.rng.random() < self.epsilon:
             return int(self.rng.integers(self.n_actions))
-        if self.twin is not None:  # q_values without its float64 copy: the same argmax
-            return self.twin.best(self._encode_state(state))
+        twin = self.twin
+        if type(twin) is KernelTwin and self._raw(state):  # encoded and played in one compiled call
+            return twin.best_state(state)
+        if twin is not None:  # q_values without its float64 copy: the same argmax
+            return twin.best(self._encode_state(state))
         return int(np.argmax(self.q_values(state)))
+
+    def _raw(self, state: object) -> bool:
+        """Whether :class:`KernelTwin` can encode ``state`` itself: one float64 value per feature, the inputs not
+        quantised (the states :meth:`encode` encodes with Python floats, to the same float32 values)."""
+        return (type(state) is np.ndarray and state.dtype is _FLOAT64 and state.shape == self._state_shape
+                and not self.settings.quantised_inputs)
 
     def learn(self, transition: Transition) -> float:
         """One Q-learning gradient step (on a replay batch if enabled); the TD error of ``transition``."""
         s = self.settings
+        twin = self.twin
+        if type(twin) is KernelTwin and self._raw(transition.state) and self._raw(transition.next_state):
+            # stored, sampled (the same draw from the same generator) and learnt in one compiled call
+            replay = self.replay
+            error = twin.learn_transition(replay.ring if replay is not None else self._ring, transition,
+                                          self.rng if replay is not None else None, s.batch_size,
+                                          self.target is not None, s.discount, s.learning_rate, s.momentum, s.anchor)
+            self.updates += 1
+            if self.target is not None and self.updates % s.target_sync == 0:
+                twin.sync_target()
+            return error
         state, next_state = self._encode_state(transition.state)[0], self._encode_state(transition.next_state)[0]
         if self.replay is not None:
             replay = self.replay
@@ -607,7 +653,6 @@ class QNetworkBrain:
             buffers = (state[None], next_state[None], np.array([transition.action], dtype=np.int64),
                        np.array([transition.reward], dtype=np.float32),
                        np.array([float(transition.done)], dtype=np.float32))
-        twin = self.twin
         if twin is not None:
             error = twin.learn(*buffers, slots, self.target is not None, s.discount, s.learning_rate, s.momentum,
                                s.anchor)

@@ -52,3 +52,31 @@ cpdef double learn(float[::1] params, float[::1] bootstrap, float[::1] velocity,
                    bint first, double[::1] rows, double[::1] next_rows, long[::1] chosen, double[::1] goals,
                    float[::1] rounded, double[::1] out, double[::1] hidden, double[::1] tops, long[::1] misses,
                    unsigned char[::1] cached, float[::1] cache_rows, double[::1] cache_tops)
+
+cdef class Ring:
+    cdef public int capacity, features, size, position
+    cdef float[::1] states, next_states, rewards, dones
+    cdef long[::1] actions
+
+cdef class Online:
+    cdef float[::1] params, target, anchor, velocity, rounded, cache_rows
+    cdef double[::1] gradient, codes, lows, widths, row, one, hidden
+    cdef double[::1] rows, next_rows, goals, out, batch_hidden, tops, cache_tops
+    cdef long[::1] chosen, misses, slots
+    cdef unsigned char[::1] cached
+    cdef int o_w1, o_b1, o_w2, o_b2, size, features, hidden_units, n_actions, code_width, head, kind, batch
+    cdef public bint first
+
+    cdef void _grow(self, int n)
+
+    @cython.locals(f=int)
+    cpdef int best_state(self, double[:] state)
+
+    cpdef double learn_slots(self, float[::1] states, float[::1] next_states, long[::1] actions, float[::1] rewards,
+                             float[::1] dones, long[::1] slots, int n, int length, bint target, double discount,
+                             double learning_rate, double momentum, double strength)
+
+    @cython.locals(features=int, slot=int, at=int, f=int, k=int, i=int, drawn="long[::1]")
+    cpdef double learn_ring(self, Ring ring, double[:] state, long action, double reward, double[:] next_state,
+                            double done, object rng, int count, bint target, double discount, double learning_rate,
+                            double momentum, double strength)

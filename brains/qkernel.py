@@ -22,6 +22,7 @@ relu.
 from __future__ import annotations
 
 import math
+from array import array
 
 ACTIVATION_KINDS = {"bipolar-sigmoid": 0, "tanh": 1, "sigmoid": 2, "relu": 3}
 """The ``kind`` number of each activation."""
@@ -265,3 +266,136 @@ def learn(params, bootstrap, velocity, gradient, anchor, strength, o_w1, o_b1, o
     return step(params, velocity, gradient, anchor, strength, o_w1, o_b1, o_w2, o_b2, size, rows, chosen, goals, n,
                 features, hidden_units, n_actions, codes, code_width, head, kind, learning_rate, momentum, first,
                 hidden)
+
+
+class Ring:
+    """A replay buffer's storage as :class:`Online` reads and writes it: flat views of the arrays of
+    ``brains.nn.ReplayBuffer`` (the same memory: ``states`` and ``next_states`` ``capacity x features`` float32,
+    ``actions`` int64, ``rewards`` and ``dones`` float32), and the ring's ``size`` and next ``position``."""
+
+    def __init__(self, states, next_states, actions, rewards, dones):  # noqa: ANN001, ANN204 - numpy arrays
+        self.capacity = len(actions)
+        self.features = states.shape[1]
+        self.states = memoryview(states.reshape(-1))
+        self.next_states = memoryview(next_states.reshape(-1))
+        self.actions = memoryview(actions)
+        self.rewards = memoryview(rewards)
+        self.dones = memoryview(dones)
+        self.size = 0
+        self.position = 0
+
+
+class Online:
+    """A :func:`learn` and :func:`best` that hold their buffers: the network's weights (``params``, laid out as the
+    module's docstring says), its momentum (``velocity``), the gradient's scratch, the bootstrap and anchor weights
+    (:meth:`set_target`, :meth:`set_anchor`), every scratch buffer and the target cache, so that one decision's
+    update is one call: :meth:`learn_ring` stores the transition in a :class:`Ring`, draws the batch and steps.
+
+    ``lows`` and ``widths`` encode raw states as the network's inputs: ``(x - low) / width`` per feature, rounded to
+    float32 (``brains.nn.QNetworkBrain.encode``)."""
+
+    def __init__(self, params, velocity, gradient, codes, o_w1, o_b1, o_w2, o_b2, features, hidden_units, n_actions,
+                 code_width, head, kind, lows, widths):  # noqa: ANN001, ANN204
+        self.params = params
+        self.target = params
+        self.anchor = params
+        self.velocity = velocity
+        self.gradient = gradient
+        self.codes = codes
+        self.o_w1, self.o_b1, self.o_w2, self.o_b2 = o_w1, o_b1, o_w2, o_b2
+        self.size = len(params)
+        self.features, self.hidden_units, self.n_actions = features, hidden_units, n_actions
+        self.code_width, self.head, self.kind = code_width, head, kind
+        self.lows = array("d", lows)
+        self.widths = array("d", widths)
+        self.first = True
+        self.rounded = array("f", bytes(4))
+        self.row = array("d", bytes(8 * features))
+        self.one = array("d", bytes(8 * n_actions))
+        self.hidden = array("d", bytes(8 * (2 + n_actions) * hidden_units))
+        self.batch = 0
+        self._grow(1)
+        self.set_target(params)
+
+    def _grow(self, n):  # noqa: ANN001, ANN202
+        """Scratch for batches of up to ``n`` (scratch only: every value is written before it is read)."""
+        if n <= self.batch:
+            return
+        self.batch = n
+        f, h = self.features, self.hidden_units
+        self.rows, self.next_rows = array("d", bytes(8 * n * f)), array("d", bytes(8 * n * f))
+        self.chosen, self.goals = array("l", bytes(8 * n)), array("d", bytes(8 * n))
+        self.out = array("d", bytes(8 * n * self.n_actions))
+        self.batch_hidden = array("d", bytes(8 * (n + self.n_actions + 2) * h))
+        self.tops, self.misses = array("d", bytes(8 * n)), array("l", bytes(8 * n))
+        self.slots = array("l", bytes(8 * n))
+
+    def set_target(self, target):  # noqa: ANN001, ANN201
+        """Bootstrap from ``target`` (weights laid out as ``params``) from now on; forgets the target cache."""
+        self.target = target
+        self.cached = array("B")
+        self.cache_rows = array("f")
+        self.cache_tops = array("d")
+
+    def set_anchor(self, anchor):  # noqa: ANN001, ANN201
+        """The weights the anchor pulls towards (a ``strength`` > 0 in :meth:`learn_slots`)."""
+        self.anchor = anchor
+
+    def best_state(self, state):  # noqa: ANN001, ANN201
+        """The greedy action of one raw state (``features`` doubles), encoded here."""
+        for f in range(self.features):
+            self.rounded[0] = (state[f] - self.lows[f]) / self.widths[f]
+            self.row[f] = self.rounded[0]
+        return best(self.params, self.o_w1, self.o_b1, self.o_w2, self.o_b2, self.row, self.features,
+                    self.hidden_units, self.n_actions, self.codes, self.code_width, self.head, self.kind, self.hidden,
+                    self.one)
+
+    def learn_slots(self, states, next_states, actions, rewards, dones, slots, n, length, target, discount,
+                    learning_rate, momentum, strength):  # noqa: ANN001, ANN201
+        """:func:`learn` on the ``n`` transitions at ``slots`` of the buffers (``length`` transitions long),
+        bootstrapping from the target weights (``target``) or the network's; ``discount`` is rounded to float32
+        here. The anchor pulls with ``strength`` (0: not at all). Returns the last transition's error."""
+        self._grow(n)
+        if target and len(self.cached) != length:
+            self.cached = array("B", bytes(length))
+            self.cache_rows = array("f", bytes(4 * length * self.features))
+            self.cache_tops = array("d", bytes(8 * length))
+        self.rounded[0] = discount
+        discount = self.rounded[0]
+        error = learn(self.params, self.target if target else self.params, self.velocity, self.gradient,
+                      self.anchor if strength else self.params, strength, self.o_w1, self.o_b1, self.o_w2, self.o_b2,
+                      self.size, states, next_states, actions, rewards, dones, slots, n, self.features,
+                      self.hidden_units, self.n_actions, self.codes, self.code_width, self.head, self.kind, discount,
+                      learning_rate, momentum, self.first, self.rows, self.next_rows, self.chosen, self.goals,
+                      self.rounded, self.out, self.batch_hidden, self.tops, self.misses,
+                      self.cached if target else None, self.cache_rows, self.cache_tops)
+        self.first = False
+        return error
+
+    def learn_ring(self, ring, state, action, reward, next_state, done, rng, count, target, discount, learning_rate,
+                   momentum, strength):  # noqa: ANN001, ANN201
+        """Store one transition (raw ``state`` and ``next_state``, encoded here) at the ring's position, then
+        :meth:`learn_slots` on ``count - 1`` slots drawn uniformly by ``rng.integers(size, size=count - 1)`` (fewer
+        while the ring holds fewer) and the new one; without ``rng``, on the new one alone."""
+        features = self.features
+        slot = ring.position
+        at = slot * features
+        for f in range(features):
+            ring.states[at + f] = (state[f] - self.lows[f]) / self.widths[f]
+        ring.actions[slot] = action
+        ring.rewards[slot] = reward
+        for f in range(features):
+            ring.next_states[at + f] = (next_state[f] - self.lows[f]) / self.widths[f]
+        ring.dones[slot] = done
+        ring.position = (slot + 1) % ring.capacity
+        ring.size = min(ring.size + 1, ring.capacity)
+        k = 0
+        if rng is not None:
+            k = min(count, ring.size) - 1
+            self._grow(k + 1)
+            drawn = rng.integers(ring.size, size=k)
+            for i in range(k):
+                self.slots[i] = drawn[i]
+        self.slots[k] = slot
+        return self.learn_slots(ring.states, ring.next_states, ring.actions, ring.rewards, ring.dones, self.slots,
+                                k + 1, ring.capacity, target, discount, learning_rate, momentum, strength)
