@@ -3,7 +3,9 @@
 # arithmetic, so the C loops do what the pure-Python loops do on Python floats, operation for operation.
 
 cimport cython
+from cpython.pycapsule cimport PyCapsule_GetPointer
 from libc cimport math
+from libc.stdint cimport uint32_t, uint64_t
 
 cdef double activate(int kind, double x) noexcept
 cdef double slope(int kind, double y) noexcept
@@ -53,6 +55,43 @@ cpdef double learn(float[::1] params, float[::1] bootstrap, float[::1] velocity,
                    float[::1] rounded, double[::1] out, double[::1] hidden, double[::1] tops, long[::1] misses,
                    unsigned char[::1] cached, float[::1] cache_rows, double[::1] cache_tops)
 
+# numpy's bitgen_t (numpy/random/bitgen.h), the struct behind BitGenerator.capsule
+ctypedef struct bitgen_t:
+    void *state
+    uint64_t (*next_uint64)(void *st) noexcept nogil
+    uint32_t (*next_uint32)(void *st) noexcept nogil
+    double (*next_double)(void *st) noexcept nogil
+    uint64_t (*next_raw)(void *st) noexcept nogil
+
+
+cdef inline void *_bitgen_of(object capsule) except NULL:
+    """The bitgen_t in a numpy BitGenerator's ``capsule`` (alive while the capsule is)."""
+    return PyCapsule_GetPointer(capsule, "BitGenerator")
+
+
+cdef inline void _bounded_fill(void *bitgen, uint64_t rng, Py_ssize_t cnt, long[::1] out) noexcept:
+    """numpy's random_bounded_uint64_fill(bitgen, 0, rng, cnt, use_masked=False, out) for rng < 2**32 - 1: each
+    value Lemire's method on one 32-bit draw (more when rejected), as Generator.integers(rng + 1, size=cnt)."""
+    cdef bitgen_t *g = <bitgen_t *> bitgen
+    cdef Py_ssize_t i
+    cdef uint32_t rng_excl, threshold, leftover
+    cdef uint64_t m
+    if rng == 0:
+        for i in range(cnt):
+            out[i] = 0
+        return
+    rng_excl = <uint32_t> rng + 1
+    for i in range(cnt):
+        m = (<uint64_t> g.next_uint32(g.state)) * rng_excl
+        leftover = <uint32_t> m
+        if leftover < rng_excl:
+            threshold = (<uint32_t> 0xFFFFFFFF - <uint32_t> rng) % rng_excl
+            while leftover < threshold:
+                m = (<uint64_t> g.next_uint32(g.state)) * rng_excl
+                leftover = <uint32_t> m
+        out[i] = <long> (m >> 32)
+
+
 cdef class Ring:
     cdef public int capacity, features, size, position
     cdef float[::1] states, next_states, rewards, dones
@@ -66,8 +105,11 @@ cdef class Online:
     cdef unsigned char[::1] cached
     cdef int o_w1, o_b1, o_w2, o_b2, size, features, hidden_units, n_actions, code_width, head, kind, batch
     cdef public bint first
+    cdef object rng, lock, capsule
+    cdef bint c_draws
 
     cdef void _grow(self, int n)
+    cdef void _use(self, object rng) except *
 
     @cython.locals(f=int)
     cpdef int best_state(self, double[:] state)

@@ -24,6 +24,9 @@ from __future__ import annotations
 import math
 from array import array
 
+_COMPILED = not __file__.endswith(".py")
+"""The compiled build: :class:`Online` draws replay batches from the generator's bit generator in C."""
+
 ACTIVATION_KINDS = {"bipolar-sigmoid": 0, "tanh": 1, "sigmoid": 2, "relu": 3}
 """The ``kind`` number of each activation."""
 
@@ -316,6 +319,24 @@ class Online:
         self.batch = 0
         self._grow(1)
         self.set_target(params)
+        self.rng = None
+        """The generator :meth:`learn_ring` last drew from."""
+        self.c_draws = False
+        """Whether it draws from that generator's bit generator in C (:func:`c_draws_match`)."""
+        self.lock = None
+        self.capsule = None
+
+    def _use(self, rng):  # noqa: ANN001, ANN202
+        """Draw from ``rng`` from now on: in C if it is a numpy Generator whose bit generator's draws were checked."""
+        self.rng = rng
+        self.c_draws = False
+        if _COMPILED:
+            import numpy as np
+
+            if type(rng) is np.random.Generator and c_draws_match(type(rng.bit_generator)):
+                self.lock = rng.bit_generator.lock
+                self.capsule = rng.bit_generator.capsule
+                self.c_draws = True
 
     def _grow(self, n):  # noqa: ANN001, ANN202
         """Scratch for batches of up to ``n`` (scratch only: every value is written before it is read)."""
@@ -393,9 +414,61 @@ class Online:
         if rng is not None:
             k = min(count, ring.size) - 1
             self._grow(k + 1)
-            drawn = rng.integers(ring.size, size=k)
-            for i in range(k):
-                self.slots[i] = drawn[i]
+            if rng is not self.rng:
+                self._use(rng)
+            if self.c_draws:  # numpy's own algorithm on the generator's own bit generator: the same numbers
+                with self.lock:
+                    _bounded_fill(_bitgen_of(self.capsule), ring.size - 1, k, self.slots)
+            else:
+                drawn = rng.integers(ring.size, size=k)
+                for i in range(k):
+                    self.slots[i] = drawn[i]
         self.slots[k] = slot
         return self.learn_slots(ring.states, ring.next_states, ring.actions, ring.rewards, ring.dones, self.slots,
                                 k + 1, ring.capacity, target, discount, learning_rate, momentum, strength)
+
+
+_MATCHES: dict = {}
+"""Per bit generator type, whether :func:`c_integers` draws what ``Generator.integers`` draws."""
+
+
+def c_draws_match(kind):  # noqa: ANN001, ANN201
+    """Whether, for generators on bit generators of type ``kind``, the compiled build's draw of ``k`` integers in
+    ``[0, high)`` (numpy's ``random_bounded_uint64_fill``: Lemire's method on 32-bit draws) gives what
+    ``Generator.integers(high, size=k)`` gives and leaves the generator in the same state: checked once per type, on
+    draws of many sizes interleaved with the other calls a brain makes; False in the pure-Python build."""
+    found = _MATCHES.get(kind)
+    if found is not None:
+        return found
+    found = False
+    if _COMPILED:
+        import numpy as np
+
+        try:
+            found = True
+            for seed in (0, 1, 12345, 2**40 + 17):
+                ours, theirs = np.random.Generator(kind(seed)), np.random.Generator(kind(seed))
+                for high in (1, 2, 3, 4, 5, 31, 32, 33, 100, 1_999, 2_000, 65_537, 2**20 + 7, 2**31 - 1):
+                    for k in (0, 1, 2, 5, 31, 32, 33, 100):
+                        if c_integers(ours, high, k) != theirs.integers(high, size=k).tolist():
+                            found = False
+                        if ours.random() != theirs.random() or ours.integers(4) != theirs.integers(4):
+                            found = False
+                # the same state after: the same 32-bit, 64-bit and double draws next
+                if (ours.integers(2_000, size=3).tolist() != theirs.integers(2_000, size=3).tolist()
+                        or ours.integers(2**40, size=3).tolist() != theirs.integers(2**40, size=3).tolist()
+                        or ours.random(3).tolist() != theirs.random(3).tolist()):
+                    found = False
+        except Exception:  # noqa: BLE001 - a bit generator that cannot be made from a seed: use its own calls
+            found = False
+    _MATCHES[kind] = found
+    return found
+
+
+def c_integers(rng, high, k):  # noqa: ANN001, ANN201
+    """The compiled build's draw of ``k`` integers in ``[0, high)`` from ``rng`` (a numpy Generator; ``high`` at most
+    2**31 - 1) as a list; :func:`c_draws_match` checks it against ``rng.integers(high, size=k)``."""
+    out = array("l", bytes(8 * k))
+    if k:
+        _bounded_fill(_bitgen_of(rng.bit_generator.capsule), high - 1, k, out)
+    return out.tolist()
