@@ -22,6 +22,10 @@ relu.
 from __future__ import annotations
 
 import math
+from array import array
+
+_COMPILED = not __file__.endswith(".py")
+"""The compiled build: :class:`Online` draws replay batches from the generator's bit generator in C."""
 
 ACTIVATION_KINDS = {"bipolar-sigmoid": 0, "tanh": 1, "sigmoid": 2, "relu": 3}
 """The ``kind`` number of each activation."""
@@ -265,3 +269,206 @@ def learn(params, bootstrap, velocity, gradient, anchor, strength, o_w1, o_b1, o
     return step(params, velocity, gradient, anchor, strength, o_w1, o_b1, o_w2, o_b2, size, rows, chosen, goals, n,
                 features, hidden_units, n_actions, codes, code_width, head, kind, learning_rate, momentum, first,
                 hidden)
+
+
+class Ring:
+    """A replay buffer's storage as :class:`Online` reads and writes it: flat views of the arrays of
+    ``brains.nn.ReplayBuffer`` (the same memory: ``states`` and ``next_states`` ``capacity x features`` float32,
+    ``actions`` int64, ``rewards`` and ``dones`` float32), and the ring's ``size`` and next ``position``."""
+
+    def __init__(self, states, next_states, actions, rewards, dones):  # noqa: ANN001, ANN204 - numpy arrays
+        self.capacity = len(actions)
+        self.features = states.shape[1]
+        self.states = memoryview(states.reshape(-1))
+        self.next_states = memoryview(next_states.reshape(-1))
+        self.actions = memoryview(actions)
+        self.rewards = memoryview(rewards)
+        self.dones = memoryview(dones)
+        self.size = 0
+        self.position = 0
+
+
+class Online:
+    """A :func:`learn` and :func:`best` that hold their buffers: the network's weights (``params``, laid out as the
+    module's docstring says), its momentum (``velocity``), the gradient's scratch, the bootstrap and anchor weights
+    (:meth:`set_target`, :meth:`set_anchor`), every scratch buffer and the target cache, so that one decision's
+    update is one call: :meth:`learn_ring` stores the transition in a :class:`Ring`, draws the batch and steps.
+
+    ``lows`` and ``widths`` encode raw states as the network's inputs: ``(x - low) / width`` per feature, rounded to
+    float32 (``brains.nn.QNetworkBrain.encode``)."""
+
+    def __init__(self, params, velocity, gradient, codes, o_w1, o_b1, o_w2, o_b2, features, hidden_units, n_actions,
+                 code_width, head, kind, lows, widths):  # noqa: ANN001, ANN204
+        self.params = params
+        self.target = params
+        self.anchor = params
+        self.velocity = velocity
+        self.gradient = gradient
+        self.codes = codes
+        self.o_w1, self.o_b1, self.o_w2, self.o_b2 = o_w1, o_b1, o_w2, o_b2
+        self.size = len(params)
+        self.features, self.hidden_units, self.n_actions = features, hidden_units, n_actions
+        self.code_width, self.head, self.kind = code_width, head, kind
+        self.lows = array("d", lows)
+        self.widths = array("d", widths)
+        self.first = True
+        self.rounded = array("f", bytes(4))
+        self.row = array("d", bytes(8 * features))
+        self.one = array("d", bytes(8 * n_actions))
+        self.hidden = array("d", bytes(8 * (2 + n_actions) * hidden_units))
+        self.batch = 0
+        self._grow(1)
+        self.set_target(params)
+        self.rng = None
+        """The generator :meth:`learn_ring` last drew from."""
+        self.c_draws = False
+        """Whether it draws from that generator's bit generator in C (:func:`c_draws_match`)."""
+        self.lock = None
+        self.capsule = None
+
+    def _use(self, rng):  # noqa: ANN001, ANN202
+        """Draw from ``rng`` from now on: in C if it is a numpy Generator whose bit generator's draws were checked."""
+        self.rng = rng
+        self.c_draws = False
+        if _COMPILED:
+            import numpy as np
+
+            if type(rng) is np.random.Generator and c_draws_match(type(rng.bit_generator)):
+                self.lock = rng.bit_generator.lock
+                self.capsule = rng.bit_generator.capsule
+                self.c_draws = True
+
+    def _grow(self, n):  # noqa: ANN001, ANN202
+        """Scratch for batches of up to ``n`` (scratch only: every value is written before it is read)."""
+        if n <= self.batch:
+            return
+        self.batch = n
+        f, h = self.features, self.hidden_units
+        self.rows, self.next_rows = array("d", bytes(8 * n * f)), array("d", bytes(8 * n * f))
+        self.chosen, self.goals = array("l", bytes(8 * n)), array("d", bytes(8 * n))
+        self.out = array("d", bytes(8 * n * self.n_actions))
+        self.batch_hidden = array("d", bytes(8 * (n + self.n_actions + 2) * h))
+        self.tops, self.misses = array("d", bytes(8 * n)), array("l", bytes(8 * n))
+        self.slots = array("l", bytes(8 * n))
+
+    def set_target(self, target):  # noqa: ANN001, ANN201
+        """Bootstrap from ``target`` (weights laid out as ``params``) from now on; forgets the target cache."""
+        self.target = target
+        self.cached = array("B")
+        self.cache_rows = array("f")
+        self.cache_tops = array("d")
+
+    def set_anchor(self, anchor):  # noqa: ANN001, ANN201
+        """The weights the anchor pulls towards (a ``strength`` > 0 in :meth:`learn_slots`)."""
+        self.anchor = anchor
+
+    def best_state(self, state):  # noqa: ANN001, ANN201
+        """The greedy action of one raw state (``features`` doubles), encoded here."""
+        for f in range(self.features):
+            self.rounded[0] = (state[f] - self.lows[f]) / self.widths[f]
+            self.row[f] = self.rounded[0]
+        return best(self.params, self.o_w1, self.o_b1, self.o_w2, self.o_b2, self.row, self.features,
+                    self.hidden_units, self.n_actions, self.codes, self.code_width, self.head, self.kind, self.hidden,
+                    self.one)
+
+    def learn_slots(self, states, next_states, actions, rewards, dones, slots, n, length, target, discount,
+                    learning_rate, momentum, strength):  # noqa: ANN001, ANN201
+        """:func:`learn` on the ``n`` transitions at ``slots`` of the buffers (``length`` transitions long),
+        bootstrapping from the target weights (``target``) or the network's; ``discount`` is rounded to float32
+        here. The anchor pulls with ``strength`` (0: not at all). Returns the last transition's error."""
+        self._grow(n)
+        if target and len(self.cached) != length:
+            self.cached = array("B", bytes(length))
+            self.cache_rows = array("f", bytes(4 * length * self.features))
+            self.cache_tops = array("d", bytes(8 * length))
+        self.rounded[0] = discount
+        discount = self.rounded[0]
+        error = learn(self.params, self.target if target else self.params, self.velocity, self.gradient,
+                      self.anchor if strength else self.params, strength, self.o_w1, self.o_b1, self.o_w2, self.o_b2,
+                      self.size, states, next_states, actions, rewards, dones, slots, n, self.features,
+                      self.hidden_units, self.n_actions, self.codes, self.code_width, self.head, self.kind, discount,
+                      learning_rate, momentum, self.first, self.rows, self.next_rows, self.chosen, self.goals,
+                      self.rounded, self.out, self.batch_hidden, self.tops, self.misses,
+                      self.cached if target else None, self.cache_rows, self.cache_tops)
+        self.first = False
+        return error
+
+    def learn_ring(self, ring, state, action, reward, next_state, done, rng, count, target, discount, learning_rate,
+                   momentum, strength):  # noqa: ANN001, ANN201
+        """Store one transition (raw ``state`` and ``next_state``, encoded here) at the ring's position, then
+        :meth:`learn_slots` on ``count - 1`` slots drawn uniformly by ``rng.integers(size, size=count - 1)`` (fewer
+        while the ring holds fewer) and the new one; without ``rng``, on the new one alone."""
+        features = self.features
+        slot = ring.position
+        at = slot * features
+        for f in range(features):
+            ring.states[at + f] = (state[f] - self.lows[f]) / self.widths[f]
+        ring.actions[slot] = action
+        ring.rewards[slot] = reward
+        for f in range(features):
+            ring.next_states[at + f] = (next_state[f] - self.lows[f]) / self.widths[f]
+        ring.dones[slot] = done
+        ring.position = (slot + 1) % ring.capacity
+        ring.size = min(ring.size + 1, ring.capacity)
+        k = 0
+        if rng is not None:
+            k = min(count, ring.size) - 1
+            self._grow(k + 1)
+            if rng is not self.rng:
+                self._use(rng)
+            if self.c_draws:  # numpy's own algorithm on the generator's own bit generator: the same numbers
+                with self.lock:
+                    _bounded_fill(_bitgen_of(self.capsule), ring.size - 1, k, self.slots)
+            else:
+                drawn = rng.integers(ring.size, size=k)
+                for i in range(k):
+                    self.slots[i] = drawn[i]
+        self.slots[k] = slot
+        return self.learn_slots(ring.states, ring.next_states, ring.actions, ring.rewards, ring.dones, self.slots,
+                                k + 1, ring.capacity, target, discount, learning_rate, momentum, strength)
+
+
+_MATCHES: dict = {}
+"""Per bit generator type, whether :func:`c_integers` draws what ``Generator.integers`` draws."""
+
+
+def c_draws_match(kind):  # noqa: ANN001, ANN201
+    """Whether, for generators on bit generators of type ``kind``, the compiled build's draw of ``k`` integers in
+    ``[0, high)`` (numpy's ``random_bounded_uint64_fill``: Lemire's method on 32-bit draws) gives what
+    ``Generator.integers(high, size=k)`` gives and leaves the generator in the same state: checked once per type, on
+    draws of many sizes interleaved with the other calls a brain makes; False in the pure-Python build."""
+    found = _MATCHES.get(kind)
+    if found is not None:
+        return found
+    found = False
+    if _COMPILED:
+        import numpy as np
+
+        try:
+            found = True
+            for seed in (0, 1, 12345, 2**40 + 17):
+                ours, theirs = np.random.Generator(kind(seed)), np.random.Generator(kind(seed))
+                for high in (1, 2, 3, 4, 5, 31, 32, 33, 100, 1_999, 2_000, 65_537, 2**20 + 7, 2**31 - 1):
+                    for k in (0, 1, 2, 5, 31, 32, 33, 100):
+                        if c_integers(ours, high, k) != theirs.integers(high, size=k).tolist():
+                            found = False
+                        if ours.random() != theirs.random() or ours.integers(4) != theirs.integers(4):
+                            found = False
+                # the same state after: the same 32-bit, 64-bit and double draws next
+                if (ours.integers(2_000, size=3).tolist() != theirs.integers(2_000, size=3).tolist()
+                        or ours.integers(2**40, size=3).tolist() != theirs.integers(2**40, size=3).tolist()
+                        or ours.random(3).tolist() != theirs.random(3).tolist()):
+                    found = False
+        except Exception:  # noqa: BLE001 - a bit generator that cannot be made from a seed: use its own calls
+            found = False
+    _MATCHES[kind] = found
+    return found
+
+
+def c_integers(rng, high, k):  # noqa: ANN001, ANN201
+    """The compiled build's draw of ``k`` integers in ``[0, high)`` from ``rng`` (a numpy Generator; ``high`` at most
+    2**31 - 1) as a list; :func:`c_draws_match` checks it against ``rng.integers(high, size=k)``."""
+    out = array("l", bytes(8 * k))
+    if k:
+        _bounded_fill(_bitgen_of(rng.bit_generator.capsule), high - 1, k, out)
+    return out.tolist()
