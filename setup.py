@@ -38,6 +38,11 @@ COMPILED = {
     # the study's robot, every turn of every training round: the macro actions, the gun and the pilot
     "envs/macro.py": {"annotation_typing": False},
     "brains/pilot.py": {"annotation_typing": False},
+    # the study's look-up table (its steps every decision, its state layout's row look-ups several times a
+    # decision) and the event rewards the pilot pays every turn with an event
+    "brains/base.py": {"annotation_typing": False},
+    "brains/lut.py": {"annotation_typing": False},
+    "envs/rewards.py": {"annotation_typing": False},
     # the study's opponent, every turn of every training round
     "bots/samples/smooth_spin_bot.py": {"annotation_typing": False},
     # the network's online arithmetic, a few dozen batches a round (the buffers are sized by brains.nn.KernelTwin)

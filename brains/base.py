@@ -103,16 +103,7 @@ class StateLayout:
 
     def index(self, state: np.ndarray) -> int:
         """The flat table row of one raw state (C order over :attr:`shape`)."""
-        values = state.tolist() if isinstance(state, np.ndarray) else list(state)  # Python floats: faster arithmetic
-        row = self._rows.get(values)
-        if row is not None:
-            return row
-        row = 0
-        for (low, levels, span), value in zip(self._bins, values, strict=True):
-            level = int((value - low) * levels / span)
-            row = row * levels + (0 if level < 0 else levels - 1 if level >= levels else level)
-        self._rows.keep(values, row)
-        return row
+        return _row(self._bins, self._rows, state)
 
     def scaled(self, states: np.ndarray) -> np.ndarray:
         """Raw states scaled to ``[0, levels]`` per feature, as the study's network inputs (x in 0..8 ...)."""
@@ -140,6 +131,21 @@ class StateLayout:
     def describe(self) -> str:
         """One line for error messages: ``x:8 y:6 distance:4 bearing:4``."""
         return " ".join(f"{f.name}:{f.levels}[{f.low:g},{f.high:g})" for f in self.features)
+
+
+def _row(bins: tuple, rows: LastTwo, state: np.ndarray) -> int:
+    """:meth:`StateLayout.index` by its ``_bins`` and ``_rows`` (a C function when compiled: brains/base.pxd)."""
+    values = state.tolist() if isinstance(state, np.ndarray) else list(state)  # Python floats: faster arithmetic
+    row = rows.get(values)
+    if row is not None:
+        return row
+    row = 0
+    for (low, levels, span), value in zip(bins, values, strict=True):
+        # read as a float (a C double when compiled), so that both builds do the same arithmetic on any number
+        level = int((float(value) - low) * levels / span)
+        row = row * levels + (0 if level < 0 else levels - 1 if level >= levels else level)
+    rows.keep(values, row)
+    return row
 
 
 @dataclass(frozen=True, slots=True)

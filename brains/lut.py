@@ -118,7 +118,7 @@ class LookupTableBrain:
         s = self.layout.index(transition.state)
         a = transition.action
         settings = self.settings
-        target = transition.reward
+        target = float(transition.reward)  # a float (a C double when compiled) in both builds, whatever was paid
         if not transition.done:
             row = self.q[self.layout.index(transition.next_state)].tolist()
             if settings.algorithm == "sarsa" and transition.next_action is not None:

@@ -4,6 +4,7 @@
 
 from arena.controller cimport Commands
 from envs cimport macro
+from envs.rewards cimport event_reward
 
 cdef class Pilot:
     cdef public object brain, tracked_pair, visited, stats, enemy, action, state, last_status
