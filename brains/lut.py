@@ -102,7 +102,11 @@ class LookupTableBrain:
 
     def act(self, state: np.ndarray, explore: bool = False) -> int:
         """Greedy action (first best on ties), or epsilon-greedy with random tie-breaks when ``explore``."""
-        values = self.q[self.layout.index(state)].tolist()  # Python floats: a 4-value row is cheaper as a list
+        return self.act_row(self.layout.index(state), explore)
+
+    def act_row(self, row: int, explore: bool = False) -> int:
+        """:meth:`act` for the state in table row ``row`` (its ``layout.index``)."""
+        values = self.q[row].tolist()  # Python floats: a 4-value row is cheaper as a list
         if not explore:
             return values.index(max(values))
         if self.rng.random() < self.epsilon:
@@ -114,27 +118,33 @@ class LookupTableBrain:
 
     def learn(self, transition: Transition) -> float:
         """One Q-learning or SARSA update; returns the TD error before the update."""
+        row = self.layout.index(transition.state)
+        next_row = None if transition.done else self.layout.index(transition.next_state)
+        return self.learn_rows(row, transition.action, transition.reward, next_row, transition.next_action)
+
+    def learn_rows(self, row: int, action: int, reward: float, next_row: int | None = None,
+                   next_action: int | None = None) -> float:
+        """:meth:`learn` from a transition given by the table rows of its states (``next_row`` None: the round
+        ended, nothing is bootstrapped); returns the TD error before the update."""
         # Python floats and ints throughout: the same IEEE arithmetic as numpy's scalars, at a fraction of the cost
-        s = self.layout.index(transition.state)
-        a = transition.action
         settings = self.settings
-        target = float(transition.reward)  # a float (a C double when compiled) in both builds, whatever was paid
-        if not transition.done:
-            row = self.q[self.layout.index(transition.next_state)].tolist()
-            if settings.algorithm == "sarsa" and transition.next_action is not None:
-                target += settings.discount * row[transition.next_action]
+        target = float(reward)  # a float (a C double when compiled) in both builds, whatever was paid
+        if next_row is not None:
+            values = self.q[next_row].tolist()
+            if settings.algorithm == "sarsa" and next_action is not None:
+                target += settings.discount * values[next_action]
             else:
-                target += settings.discount * max(row)
-        value = self.q.item(s, a)
+                target += settings.discount * max(values)
+        value = self.q.item(row, action)
         error = float(target - value)
-        visits = self.visits.item(s, a) + 1
-        self.visits[s, a] = visits
+        visits = self.visits.item(row, action) + 1
+        self.visits[row, action] = visits
         step = settings.learning_rate
         if settings.step_exponent:
             step /= visits**settings.step_exponent
         if settings.average_first_visits:
             step = max(step, 1.0 / visits)
-        self.q[s, a] = value + step * error
+        self.q[row, action] = value + step * error
         return error
 
     @property

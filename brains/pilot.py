@@ -27,6 +27,7 @@ from arena.controller import Colors, Commands, RobotKind, RobotStatics
 from arena.events import DeathEvent, Event, RobotStatus, ScannedRobotEvent, WinEvent
 from bots.robot import AdvancedRobot
 from brains.base import Brain, Feature, StateLayout, Transition
+from brains.lut import LookupTableBrain
 from envs import macro
 from envs.rewards import STUDY_REWARD, RewardWeights, event_reward
 
@@ -230,10 +231,21 @@ class Pilot:
         if self.last_status is not None and self.enemy is not None:
             self._pay_energy(self.last_status.energy, self.enemy.energy)
         brain = self.brain
-        next_action = brain.act(state, self.explore)
-        if self.state is not None and self.action is not None and self.learn:
-            self._learn(Transition(self.state, self.action, self.pending_reward, state, False, next_action))
-        self.visited.add(brain.layout.index(state))
+        if type(brain) is LookupTableBrain:
+            # the table's act and learn on table rows (C calls when compiled): the same steps, without a
+            # Transition or looking the state up three more times
+            table = brain
+            row = table.layout.index(state)
+            next_action = table.act_row(row, self.explore)
+            if self.state is not None and self.action is not None and self.learn:
+                self._record(table.learn_rows(table.layout.index(self.state), self.action, self.pending_reward, row,
+                                              next_action), self.action, self.state)
+        else:
+            next_action = brain.act(state, self.explore)
+            if self.state is not None and self.action is not None and self.learn:
+                self._learn(Transition(self.state, self.action, self.pending_reward, state, False, next_action))
+            row = brain.layout.index(state)
+        self.visited.add(row)
         self.state, self.action = state, next_action
         self.pending_reward = 0.0
         self.turns_held = 0
@@ -251,11 +263,13 @@ class Pilot:
         self.finished = True
 
     def _learn(self, transition: Transition) -> None:
-        error = self.brain.learn(transition)
+        self._record(self.brain.learn(transition), transition.action, transition.state)
+
+    def _record(self, error: float, action: int, state: np.ndarray) -> None:
+        """Keep the TD error of an update from ``action`` in ``state``, and apart if it is the tracked pair's."""
         self.stats.td_errors.append(error)
         pair = self.tracked_pair
-        if pair is not None and transition.action == pair[1] and self.brain.layout.index(
-                transition.state) == pair[0]:
+        if pair is not None and action == pair[1] and self.brain.layout.index(state) == pair[0]:
             self.stats.pair_td_errors.append(error)
 
 

@@ -12,7 +12,7 @@ from bots import create_battle
 from brains.lut import LookupTableBrain
 from brains.pilot import STUDY_LAYOUT, PilotSettings
 from brains.specs import is_brain_spec, load_brain, load_brain_bot, spec_name
-from brains.train import Exploration, TrainSettings, evaluate, train_lut
+from brains.train import Exploration, TrainSettings, evaluate, train_lut, train_online
 
 FAST = dict(max_turns_per_round=600, pilot=PilotSettings(turns_per_action=5))
 
@@ -48,6 +48,25 @@ def test_a_resumed_run_equals_an_uninterrupted_one(tmp_path) -> None:
     assert np.array_equal(one.q, two.q) and two.rounds_trained == 6
     lines = (tmp_path / "two.csv").read_text().splitlines()
     assert len(lines) == 7 and lines[0].startswith("round,reward,won,turns,epsilon,states_visited")
+
+
+def test_the_pilots_table_steps_learn_what_act_and_learn_would(tmp_path) -> None:
+    # the pilot calls a LookupTableBrain's act_row and learn_rows; any other brain, a subclass included, gets
+    # act and learn with Transitions: both ways must draw the same actions and make the same updates
+    class Plain(LookupTableBrain):
+        pass
+
+    settings = TrainSettings(opponent="SmoothSpinBot", rounds=8, seed=5, checkpoint_every=4,
+                             tracked_pair=(STUDY_LAYOUT.index(np.array([0.7, 0.75, 375.0, 3.9])), 1), **FAST)
+    runs = []
+    for kind in (LookupTableBrain, Plain):
+        rows: list[dict] = []
+        brain = train_online(kind(STUDY_LAYOUT, 4), settings, tmp_path / f"{kind.__name__}.npz", on_round=rows.append)
+        runs.append((brain, [{k: v for k, v in row.items() if k != "seconds"} for row in rows]))
+    (table, table_rows), (plain, plain_rows) = runs
+    assert type(plain) is Plain and np.array_equal(table.q, plain.q) and np.array_equal(table.visits, plain.visits)
+    assert table_rows == plain_rows and table.visits.sum() > 100
+    assert sum(row["pair_td"] != "" for row in table_rows) >= 2  # the tracked pair's errors were recorded
 
 
 def test_learned_bot_specs_play_in_ordinary_battles(tmp_path) -> None:
