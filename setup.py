@@ -14,6 +14,7 @@ from __future__ import annotations
 import importlib.util
 import json
 import os
+import re
 import sys
 from pathlib import Path
 
@@ -51,6 +52,8 @@ COMPILED = {
 }
 DIRECTIVES = {"language_level": 3, "binding": True, "embedsignature": True}
 MANIFEST = HERE / "arena" / "_build_manifest.json"
+CYTHON_BUILD = "build/cython"
+"""Where cythonize writes the C files (relative: setup.py runs from its directory)."""
 
 
 def _guard():
@@ -108,6 +111,43 @@ def _forget(name: str, roots: list[Path]) -> None:
             _save_manifest(manifest, digests)
 
 
+_FROM_CIMPORT = re.compile(r"^[ \t]*from[ \t]+([\w.]+)[ \t]+cimport[ \t]*(\([^)]*\)|[^\n]*)", re.MULTILINE)
+_CIMPORT = re.compile(r"^[ \t]*cimport[ \t]+([^\n]*)", re.MULTILINE)
+
+
+def _cimported(pxd: Path) -> set[Path]:
+    """The package's ``.pxd`` files that ``pxd`` cimports, and theirs in turn.
+
+    Cython's own dependency scan (3.3) drops the module of a ``from package cimport module`` line, so that a module
+    whose declarations cimport another's kept a C file generated against the other's old declarations after they
+    changed (and failed at import with "... size changed"): setup.py finds these dependencies itself."""
+    found: set[Path] = set()
+    todo = [pxd]
+    while todo:
+        text = todo.pop().read_text()
+        modules = [module for names in _CIMPORT.findall(text) for module in re.findall(r"[\w.]+", names)]
+        for package, names in _FROM_CIMPORT.findall(text):
+            modules += [package, *(f"{package}.{name}" for name in re.findall(r"\w+", names))]
+        for module in modules:  # names that are not the package's modules (libc, cython, classes) find no file
+            candidate = HERE.joinpath(*module.split(".")).with_suffix(".pxd")
+            if candidate.is_file() and candidate not in found:
+                found.add(candidate)
+                todo.append(candidate)
+    return found
+
+
+def _drop_stale_c(path: str) -> None:
+    """Remove the C file generated from ``path`` if a ``.pxd`` its declarations cimport changed since: cythonize
+    then writes it anew (it only compares the C file with the dependencies it finds itself)."""
+    generated = HERE / CYTHON_BUILD / Path(path).with_suffix(".c")
+    pxd = (HERE / path).with_suffix(".pxd")
+    if not generated.is_file() or not pxd.is_file():
+        return
+    built = generated.stat().st_mtime
+    if any(dependency.stat().st_mtime > built for dependency in _cimported(pxd)):
+        generated.unlink()
+
+
 def _extensions() -> list:
     if os.environ.get("TANKARENA_PURE_PYTHON", "") not in ("", "0"):
         _warn("TANKARENA_PURE_PYTHON is set; installing pure Python")
@@ -120,11 +160,12 @@ def _extensions() -> list:
     try:
         groups: dict[tuple, list[str]] = {}  # one cythonize call per set of directives, translating side by side
         for path, directives in COMPILED.items():
+            _drop_stale_c(path)
             groups.setdefault(tuple(sorted(directives.items())), []).append(path)
         extensions = [
             extension
             for directives, paths in groups.items()
-            for extension in cythonize(paths, build_dir="build/cython", quiet=True, nthreads=os.cpu_count() or 1,
+            for extension in cythonize(paths, build_dir=CYTHON_BUILD, quiet=True, nthreads=os.cpu_count() or 1,
                                        compiler_directives={**DIRECTIVES, **dict(directives)})
         ]
     except Exception as exc:  # a module Cython cannot translate: the package still works as pure Python
