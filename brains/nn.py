@@ -557,10 +557,11 @@ class QNetworkBrain:
         self._scales = tuple((f.low, f.width) for f in layout.features)
         """The same as Python floats, for :meth:`encode` of one state (the same float64 arithmetic)."""
         self._encoded = LastTwo()
+        """The encodings of the last two states :meth:`_encode_state` encoded, by their bytes."""
         self._state_shape = (len(layout.features),)
+        """The shape of one raw state, as :class:`KernelTwin` encodes it itself (:meth:`_raw`)."""
         self._ring = ReplayBuffer(1, len(layout.features)).ring
         """Without replay, where :meth:`learn` stores the one transition it learns from (:class:`KernelTwin`)."""
-        """The encodings of the last two states :meth:`_encode_state` encoded, by their bytes."""
         if KernelTwin.supports(self.settings):
             self.twin = KernelTwin(self.net, self.settings.activation, self._scales)
         else:
