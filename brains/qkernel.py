@@ -417,8 +417,8 @@ class Online:
             if rng is not self.rng:
                 self._use(rng)
             if self.c_draws:  # numpy's own algorithm on the generator's own bit generator: the same numbers
-                with self.lock:
-                    _bounded_fill(_bitgen_of(self.capsule), ring.size - 1, k, self.slots)
+                with self.lock:  # _bounded_fill, _bitgen_of: C functions of qkernel.pxd, the compiled build's only
+                    _bounded_fill(_bitgen_of(self.capsule), ring.size - 1, k, self.slots)  # noqa: F821
             else:
                 drawn = rng.integers(ring.size, size=k)
                 for i in range(k):
@@ -468,7 +468,9 @@ def c_draws_match(kind):  # noqa: ANN001, ANN201
 def c_integers(rng, high, k):  # noqa: ANN001, ANN201
     """The compiled build's draw of ``k`` integers in ``[0, high)`` from ``rng`` (a numpy Generator; ``high`` at most
     2**31 - 1) as a list; :func:`c_draws_match` checks it against ``rng.integers(high, size=k)``."""
+    if not _COMPILED:
+        raise RuntimeError("c_integers draws in C: the pure-Python build has no such draw (use rng.integers)")
     out = array("l", bytes(8 * k))
-    if k:
-        _bounded_fill(_bitgen_of(rng.bit_generator.capsule), high - 1, k, out)
+    if k:  # _bounded_fill, _bitgen_of: C functions of qkernel.pxd
+        _bounded_fill(_bitgen_of(rng.bit_generator.capsule), high - 1, k, out)  # noqa: F821
     return out.tolist()
