@@ -16,9 +16,14 @@ cdef double _HALF, _PI, _TWO_PI, _HALF_PI, _NEAR_DELTA, _GUN_TURN_RATE, _RADAR_T
 cdef double _BULLET_RADIUS, _INACTIVITY_ZAP
 cdef int _BULLET_EXPLOSION_TURNS, _MAX_EVENT_QUEUE
 cdef tuple _SCANNED_FIELDS
+cdef object _SCANNED_OFFSETS
+cdef bint _COMPILED
+
+from arena._fastnew cimport filled_slots, filled_tuple, slot_offset
 
 @cython.locals(setters=tuple, i=Py_ssize_t)
 cdef _scanned_event(tuple values)
+cdef object _named(type cls, tuple values)
 @cython.locals(tan_heading=double)
 cdef tuple _along_heading(double heading, double fix_x, double fix_y)
 

@@ -73,11 +73,35 @@ _new_tuple = tuple.__new__
 _new_object = object.__new__
 _SCANNED_FIELDS = tuple(getattr(ScannedRobotEvent, f.name).__set__ for f in fields(ScannedRobotEvent))
 """The slot setters of ScannedRobotEvent's fields, in order: :func:`_scanned_event` fills them directly."""
+_COMPILED = not __file__.endswith(".py")
+
+
+def _slot_offsets(cls: type) -> tuple | None:
+    """The compiled build: where the slots of ``cls``'s dataclass fields lie in its objects, in field order; None
+    where one is not a plain ``__slots__`` slot (then the setters fill them)."""
+    if not _COMPILED:
+        return None
+    offsets = tuple(slot_offset(getattr(cls, f.name)) for f in fields(cls))  # noqa: F821 - arena/_fastnew.pxd
+    return None if -1 in offsets else offsets
+
+
+_SCANNED_OFFSETS = _slot_offsets(ScannedRobotEvent)
+
+
+def _named(cls: type, values: tuple) -> tuple:
+    """``tuple.__new__(cls, values)``: the named tuple ``cls`` without its Python-level ``__new__`` (half the cost);
+    the compiled build allocates and fills it in C, without the call."""
+    if _COMPILED:
+        return filled_tuple(cls, values)  # noqa: F821 - arena/_fastnew.pxd
+    return _new_tuple(cls, values)
 
 
 def _scanned_event(values: tuple) -> ScannedRobotEvent:
     """A ScannedRobotEvent of every field's value in order, made without the frozen dataclass's keyword
-    ``__init__`` (a fifth of its cost, for the event every locked radar sends every turn); equal to one made by it."""
+    ``__init__`` (a fifth of its cost, for the event every locked radar sends every turn); equal to one made by it.
+    The compiled build writes the values into the new event's slots, without a call per field."""
+    if _SCANNED_OFFSETS is not None:
+        return filled_slots(ScannedRobotEvent, _SCANNED_OFFSETS, values)  # noqa: F821 - arena/_fastnew.pxd
     event = _new_object(ScannedRobotEvent)
     setters = _SCANNED_FIELDS
     for i in range(len(setters)):
@@ -1461,8 +1485,7 @@ class Battle:
         c = robot.commands
         others = alive - (1 if robot.alive and not robot.sentry else 0)
         sentries = sum(1 for r in self.robots if r.alive and r.sentry) if self._sentries else 0
-        # tuple.__new__ skips the named tuple's Python-level __new__: half the cost, once per robot per turn
-        return _new_tuple(RobotStatus, (
+        return _named(RobotStatus, (  # once per robot per turn
             robot.energy, robot.x, robot.y, robot.heading, robot.gun_heading, robot.radar_heading, robot.velocity,
             c.body_turn_remaining, c.gun_turn_remaining, c.radar_turn_remaining, c.distance_remaining, robot.gun_heat,
             others, sentries, self.round_num, self._num_rounds, self.time))

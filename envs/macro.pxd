@@ -8,8 +8,11 @@ cimport cython
 from libc cimport math
 
 from arena cimport rules
+from arena._fastnew cimport filled_tuple
 
 cdef double _HALF_PI, _TWO_PI, _HALF, _SIZE, _PI, _MIN_POWER
+cdef bint _COMPILED
+cdef object _named(type cls, tuple values)
 
 cpdef double bearing_to(double x, double y, double target_x, double target_y)
 # a C tuple: called from C it returns without building a Python tuple (from Python it returns one)

@@ -47,7 +47,16 @@ _HALF = rules.ROBOT_HALF_SIZE
 _SIZE = rules.ROBOT_SIZE
 _PI = math.pi
 _MIN_POWER = rules.MIN_BULLET_POWER
-_new_tuple = tuple.__new__  # a named tuple without its Python-level __new__: made every turn of every round
+_new_tuple = tuple.__new__
+_COMPILED = not __file__.endswith(".py")
+
+
+def _named(cls: type, values: tuple) -> tuple:
+    """``tuple.__new__(cls, values)``: the named tuple ``cls`` without its Python-level ``__new__`` (made every turn
+    of every round); the compiled build allocates and fills it in C, without the call."""
+    if _COMPILED:
+        return filled_tuple(cls, values)  # noqa: F821 - arena/_fastnew.pxd
+    return _new_tuple(cls, values)
 
 
 class Action(enum.IntEnum):
@@ -151,8 +160,8 @@ def track_enemy(previous: EnemyTrack | None, x: float, y: float, heading: float,
     turn_rate = 0.0
     if previous is not None and 0 < time - previous.time <= 3:
         turn_rate = rules.normal_relative_angle_float(enemy_heading - previous.heading) / (time - previous.time)
-    return _new_tuple(EnemyTrack, (x + distance * math.sin(absolute), y + distance * math.cos(absolute),
-                                   enemy_heading, enemy_velocity, enemy_energy, time, turn_rate))
+    return _named(EnemyTrack, (x + distance * math.sin(absolute), y + distance * math.cos(absolute),
+                               enemy_heading, enemy_velocity, enemy_energy, time, turn_rate))
 
 
 def bearing_to(x: float, y: float, target_x: float, target_y: float) -> float:
@@ -259,7 +268,7 @@ def orders(action: int, x: float, y: float, heading: float, gun_heading: float, 
     """
     if enemy is None:
         body_turn, distance = steer(action, x, y, heading, width / 2, height / 2)
-        return _new_tuple(Orders, (distance, body_turn, 0.0, _TWO_PI, None))
+        return _named(Orders, (distance, body_turn, 0.0, _TWO_PI, None))
     return Gun(rule).orders(action, x, y, heading, gun_heading, radar_heading, gun_heat, energy, enemy, time,
                             width, height)
 
@@ -296,10 +305,10 @@ class Gun:
                              scan_time, power, time, width, height)
         fire = (power > 0 and gun_heat == 0 and time - scan_time <= self.max_scan_age
                 and _on_target_at(gun_heading, gun_target, gap, self.aim_tolerance))
-        return _new_tuple(Orders, (distance, body_turn,
-                                   rules.normal_relative_angle_float(gun_target - gun_heading),
-                                   _radar_at(x, y, radar_heading, enemy_x, enemy_y, scan_time, time),
-                                   power if fire else None))
+        return _named(Orders, (distance, body_turn,
+                               rules.normal_relative_angle_float(gun_target - gun_heading),
+                               _radar_at(x, y, radar_heading, enemy_x, enemy_y, scan_time, time),
+                               power if fire else None))
 
 
 def study_state(x: float, y: float, enemy_x: float, enemy_y: float, width: float,

@@ -2,15 +2,21 @@
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import os
+import pickle
 import subprocess
 import sys
+import tracemalloc
 from pathlib import Path
 
 import pytest
 
+from arena import BattleSettings
 from arena._compiled import compiled_modules
+from arena.events import RobotStatus, ScannedRobotEvent
+from bots import AdvancedRobot, create_battle
 
 ROOT = Path(__file__).resolve().parents[2]
 COMPILED = compiled_modules()
@@ -148,3 +154,66 @@ def test_the_compiled_network_kernel_learns_as_its_source_to_the_last_bit():
     assert "brains.qkernel" in compiled["compiled"] and "brains.qkernel" not in source["compiled"]
     assert compiled["twin"] == source["twin"] == "KernelTwin"
     assert compiled["learned"] == source["learned"]
+
+
+_PLAYED: list[AdvancedRobot] = []  # module-level: a battle gives each bot class fresh class attributes
+
+
+class _Recorder(AdvancedRobot):
+    """Sweeps its radar and keeps every scan and status the engine hands it."""
+
+    def __init__(self, *args: object, **kwargs: object) -> None:
+        super().__init__(*args, **kwargs)
+        self.scans, self.statuses = [], []
+        _PLAYED.append(self)
+
+    def run(self) -> None:
+        while True:
+            self.set_turn_radar_right(45)
+            self.execute()
+
+    def on_scanned_robot(self, event) -> None:  # noqa: ANN001
+        self.scans.append(event)
+
+    def on_status(self, event) -> None:  # noqa: ANN001
+        self.statuses.append(event.status)
+
+
+def test_the_compiled_engine_hands_bots_the_events_and_statuses_their_constructors_make():
+    """The compiled build fills ScannedRobotEvents' slots and RobotStatus tuples in C (arena/_fastnew.pxd): they
+    must be the objects the classes make, equal, hashable, picklable, and hold their values no longer than the bot."""
+    _PLAYED.clear()
+    name = "SittingDuck"  # the name every scan holds (interned: the bot class's name is this very string)
+    held_before = sys.getrefcount(name)
+    results = create_battle([_Recorder, name], BattleSettings(num_rounds=1, turn_time_limit=None),
+                            seed=3).run()
+    assert not results.errors
+    scans, statuses = _PLAYED[0].scans, _PLAYED[0].statuses
+    assert len(scans) > 50 and len(statuses) > 200
+    for event in scans[:60]:
+        made = ScannedRobotEvent(**{f.name: getattr(event, f.name) for f in dataclasses.fields(event)})
+        assert type(event) is ScannedRobotEvent and event == made and hash(event) == hash(made)
+        assert repr(event) == repr(made) and pickle.loads(pickle.dumps(event)) == event
+        assert dataclasses.replace(event, energy=1.5).energy == 1.5 and event.bearing == made.bearing
+    for status in statuses[:60]:
+        assert type(status) is RobotStatus and status == RobotStatus(*status) and status._asdict()["x"] == status.x
+    assert scans[0].name is name
+    scans.clear()  # a reference too many per scan would outlive the scans
+    assert sys.getrefcount(name) - held_before < 50
+
+
+def test_the_compiled_named_tuples_are_the_ones_their_class_makes_and_leak_nothing():
+    from envs.macro import EnemyTrack, track_enemy
+
+    track = track_enemy(None, 100.0, 200.0, 0.5, 0.25, 300.0, 1.0, 8.0, 50.0, 7)
+    assert type(track) is EnemyTrack and track == EnemyTrack(*track) and track._replace(time=8).time == 8
+    assert pickle.loads(pickle.dumps(track)) == track
+    tracemalloc.start()
+    try:
+        before = tracemalloc.get_traced_memory()[0]
+        for time in range(20_000):  # 7 fresh floats and ints each: leaked, about 3 MB
+            track = track_enemy(track, 100.0, 200.0, 0.5, 0.25, 300.0 + time, 1.0, 8.0, 50.0, time)
+        grown = tracemalloc.get_traced_memory()[0] - before
+    finally:
+        tracemalloc.stop()
+    assert grown < 100_000
