@@ -188,6 +188,18 @@ class ReplayBuffer:
     def position(self, value: int) -> None:
         self.ring.position = value
 
+    def __getstate__(self) -> dict:
+        return {"arrays": (self.states, self.next_states, self.actions, self.rewards, self.dones),
+                "size": self.size, "position": self.position}
+
+    def __setstate__(self, state: dict) -> None:
+        """A pickled or copied buffer: its arrays, and a ring (compiled code's view of them) made anew."""
+        from brains.qkernel import Ring
+
+        self.states, self.next_states, self.actions, self.rewards, self.dones = state["arrays"]
+        self.ring = Ring(self.states, self.next_states, self.actions, self.rewards, self.dones)
+        self.size, self.position = state["size"], state["position"]
+
     def add(self, state: np.ndarray, action: int, reward: float, next_state: np.ndarray, done: bool) -> int:
         """Store one transition; returns its slot."""
         slot = self.position
@@ -307,6 +319,20 @@ class NumpyTwin:
         self.anchor = np.zeros_like(self.parameters)
         for tensor, start in zip(self._tensors(net), self._offsets, strict=True):
             self.anchor[start:start + tensor.size] = tensor.ravel()
+
+    def learning_state(self) -> dict:
+        """What learning goes on from besides the weights (which :meth:`pull` takes from torch): the momentum,
+        the target network and the anchor, as copies."""
+        return {"velocity": None if self.velocity is None else self.velocity.copy(),
+                "target": None if self.target is None else tuple([a.copy() for a in part] for part in self.target),
+                "anchor": None if self.anchor is None else self.anchor.copy()}
+
+    def restore_learning(self, state: dict) -> None:
+        """Take back a :meth:`learning_state` of a twin of the same network, pulled since from its weights."""
+        self.velocity = None if state["velocity"] is None else state["velocity"].copy()
+        self.target = None if state["target"] is None else tuple([a.copy() for a in part] for part in state["target"])
+        self._target_actions = None  # recomputed from the target's weights: the same values
+        self.anchor = None if state["anchor"] is None else state["anchor"].copy()
 
     def _inputs(self, states: np.ndarray, actions: np.ndarray | None = None) -> np.ndarray:
         """Network inputs: the states (with every action's code, or the given actions' codes)."""
@@ -453,9 +479,28 @@ class KernelTwin(NumpyTwin):
         if getattr(self, "_params", None) is None:  # NumpyTwin.pull's own call, before the buffers exist
             super().sync_target()
             return
-        self._target = array("f", self._params)
+        self._take_target(array("f", self._params))
+
+    def _take_target(self, weights: array) -> None:
+        """``weights`` (laid out as :attr:`parameters`) become the target network's."""
+        self._target = weights
         self.target = self._views(np.frombuffer(self._target, dtype=np.float32))
         self._online.set_target(self._target)  # which forgets its cache of the target's values
+
+    def learning_state(self) -> dict:
+        return {"velocity": self._velocity_view.copy(), "first": self._online.first,
+                "target": np.frombuffer(self._target, dtype=np.float32).copy(),
+                "anchor": None if self.anchor is None else self.anchor.copy()}
+
+    def restore_learning(self, state: dict) -> None:
+        self._velocity_view[...] = state["velocity"]  # the buffer compiled code holds, written in place
+        self._online.first = state["first"]  # no step yet: the first makes the momentum the gradient itself
+        self.velocity = None if state["first"] else self._velocity_view
+        self._take_target(array("f", state["target"].tobytes()))
+        if state["anchor"] is not None:
+            self.anchor = state["anchor"].copy()
+            self._anchor = array("f", self.anchor.tobytes())
+            self._online.set_anchor(self._anchor)
 
     def _views(self, flat: np.ndarray) -> tuple[list[np.ndarray], list[np.ndarray]]:
         """Every weight and bias as a view into ``flat``, a buffer laid out as :attr:`parameters`."""
@@ -562,14 +607,34 @@ class QNetworkBrain:
         """The shape of one raw state, as :class:`KernelTwin` encodes it itself (:meth:`_raw`)."""
         self._ring = ReplayBuffer(1, len(layout.features)).ring
         """Without replay, where :meth:`learn` stores the one transition it learns from (:class:`KernelTwin`)."""
-        if KernelTwin.supports(self.settings):
-            self.twin = KernelTwin(self.net, self.settings.activation, self._scales)
-        else:
-            self.twin = NumpyTwin(self.net, self.settings.activation) if NumpyTwin.supports(self.settings) else None
+        self.twin = self._make_twin()
         """The twin that plays and learns online: :class:`KernelTwin` for one hidden layer, :class:`NumpyTwin` for
         more (None: torch does, for Adam and ``net-per-action``)."""
         self.anchor_weights: list[torch.Tensor] | None = None
         """What ``settings.anchor`` pulls towards (:meth:`set_anchor`); None: nothing yet, no pull."""
+
+    def __getstate__(self) -> dict:
+        """What a pickle or a deep copy holds: the torch networks and optimizer, the replay buffer, the generator,
+        the counters, and the twin's momentum, target and anchor. The twin itself is made anew from the weights, so
+        that a copy plays and learns on exactly as the original would (:meth:`save` keeps the weights only)."""
+        self.sync_torch()
+        state = {k: v for k, v in self.__dict__.items() if k not in ("twin", "_ring", "_encoded")}
+        state["twin"] = None if self.twin is None else self.twin.learning_state()
+        return state
+
+    def __setstate__(self, state: dict) -> None:
+        twin = state.pop("twin")
+        self.__dict__.update(state)
+        self._encoded = LastTwo()
+        self._ring = ReplayBuffer(1, len(self.layout.features)).ring
+        self.twin = self._make_twin()
+        if self.twin is not None and twin is not None:
+            self.twin.restore_learning(twin)
+
+    def _make_twin(self) -> NumpyTwin | None:
+        if KernelTwin.supports(self.settings):
+            return KernelTwin(self.net, self.settings.activation, self._scales)
+        return NumpyTwin(self.net, self.settings.activation) if NumpyTwin.supports(self.settings) else None
 
     def _make_optimizer(self) -> torch.optim.Optimizer:
         s = self.settings

@@ -179,3 +179,41 @@ def test_a_state_changed_in_place_is_encoded_afresh() -> None:
     assert np.array_equal(brain._encode_state(state), brain.encode(state))
     assert not np.array_equal(brain._encode_state(state), first)
     assert np.array_equal(brain._encode_state(np.array([0.25, 0.5, 300.0, 1.0])), first)
+
+
+def _transitions(seed: int, count: int) -> list[Transition]:
+    rng = np.random.default_rng(seed)
+    scale = np.array([1.0, 1.0, 1000.0, 6.28])
+    return [Transition(rng.random(4) * scale, int(rng.integers(4)), float(rng.normal(0, 3)), rng.random(4) * scale,
+                       bool(rng.random() < 0.1)) for _ in range(count)]
+
+
+def _play(brain: QNetworkBrain, transitions: list[Transition]) -> list:
+    """What a brain does with ``transitions``: an exploring action and a learning step each."""
+    return [(brain.act(t.state, explore=True), brain.learn(t)) for t in transitions]
+
+
+@pytest.mark.parametrize("settings", [
+    NetSettings(replay_size=64, batch_size=8, target_sync=10, anchor=0.1),  # the compiled kernel's twin
+    NetSettings(hidden=(6, 5), replay_size=32, batch_size=4, target_sync=7),  # the numpy twin
+    NetSettings(head="net-per-action", hidden=(8,), optimizer="adam", replay_size=32, batch_size=4),  # torch
+    NetSettings(),  # no replay, no target network
+])
+@pytest.mark.parametrize("how", ["deepcopy", "pickle"])
+def test_a_copied_network_plays_and_learns_on_as_the_original_would(settings: NetSettings, how: str) -> None:
+    import copy
+    import pickle
+
+    original = QNetworkBrain(STUDY_LAYOUT, 4, settings, seed=5)
+    original.set_anchor()
+    original.epsilon = 0.3
+    _play(original, _transitions(1, 40))  # momentum, replay, a target synced and the generator moved on
+    copied = copy.deepcopy(original) if how == "deepcopy" else pickle.loads(pickle.dumps(original))
+    assert copied.updates == original.updates and copied.epsilon == original.epsilon
+    later = _transitions(2, 30)
+    assert _play(copied, later) == _play(original, later)  # the same actions and errors, to the bit
+    assert np.array_equal(copied.q_values(STATE), original.q_values(STATE))
+    before = original.q_values(STATE)
+    _play(copied, _transitions(3, 10))  # the copy learns alone: the original is not moved
+    assert np.array_equal(original.q_values(STATE), before)
+    assert not np.array_equal(copied.q_values(STATE), before)
