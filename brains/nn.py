@@ -328,11 +328,10 @@ class NumpyTwin:
                 "anchor": None if self.anchor is None else self.anchor.copy()}
 
     def restore_learning(self, state: dict) -> None:
-        """Take back a :meth:`learning_state` of a twin of the same network, pulled since from its weights."""
-        self.velocity = None if state["velocity"] is None else state["velocity"].copy()
-        self.target = None if state["target"] is None else tuple([a.copy() for a in part] for part in state["target"])
+        """Take back a :meth:`learning_state` (its arrays, which become this twin's) of a twin of the same network,
+        pulled since from its weights."""
+        self.velocity, self.target, self.anchor = state["velocity"], state["target"], state["anchor"]
         self._target_actions = None  # recomputed from the target's weights: the same values
-        self.anchor = None if state["anchor"] is None else state["anchor"].copy()
 
     def _inputs(self, states: np.ndarray, actions: np.ndarray | None = None) -> np.ndarray:
         """Network inputs: the states (with every action's code, or the given actions' codes)."""
@@ -498,9 +497,8 @@ class KernelTwin(NumpyTwin):
         self.velocity = None if state["first"] else self._velocity_view
         self._take_target(array("f", state["target"].tobytes()))
         if state["anchor"] is not None:
-            self.anchor = state["anchor"].copy()
-            self._anchor = array("f", self.anchor.tobytes())
-            self._online.set_anchor(self._anchor)
+            self.anchor = state["anchor"]
+            self._take_anchor()
 
     def _views(self, flat: np.ndarray) -> tuple[list[np.ndarray], list[np.ndarray]]:
         """Every weight and bias as a view into ``flat``, a buffer laid out as :attr:`parameters`."""
@@ -510,6 +508,10 @@ class KernelTwin(NumpyTwin):
 
     def set_anchor(self, net: QNetwork | None = None) -> None:
         super().set_anchor(net)
+        self._take_anchor()
+
+    def _take_anchor(self) -> None:
+        """:attr:`anchor` becomes what compiled code pulls towards."""
         self._anchor = array("f", self.anchor.tobytes())
         self._online.set_anchor(self._anchor)
 
